@@ -8,6 +8,8 @@ string of the wrong dimension with a message naming the expected unit.
 from __future__ import annotations
 
 import math
+import re
+from dataclasses import dataclass
 from functools import cache
 from typing import Annotated
 
@@ -59,33 +61,102 @@ def to_si(value: object, kind: str) -> float:
     Raises:
         ValueError: wrong dimension, unparsable string, or not a number
     """
-    if isinstance(value, bool):
+    if isinstance(value, bool) or not isinstance(value, int | float | str):
         raise ValueError(f"expected a number or a quantity in {SI_UNITS[kind] or '1'}")
     if isinstance(value, int | float):
-        return _finite(float(value))
-    if not isinstance(value, str):
-        raise ValueError(f"expected a number or a quantity in {SI_UNITS[kind] or '1'}")
-    try:
-        q = _REGISTRY.Quantity(value)
-    except Exception as exc:  # pint raises several unrelated types for bad strings
-        raise ValueError(f"cannot read {value!r} as a quantity") from exc
+        return _finite(value)
+    q = parse_quantity(value)
     want = SI_UNITS[kind] or "dimensionless"
     if isinstance(q, int | float):
-        return _finite(float(q))
+        return _finite(q)
     if q.dimensionality != _dimensionality(kind):
-        raise ValueError(f"{value!r} is not a {kind.replace('_', ' ')} (expected e.g. '{want}')")
-    return _finite(float(q.to(want).magnitude))
+        raise ValueError(f"{value!r} is not {_with_article(kind.replace('_', ' '))} "
+                         f"(expected e.g. '{want}')")
+    try:
+        return _finite(q.to(want).magnitude)
+    except OverflowError:
+        raise ValueError(f"{value!r} is too large for a float") from None
 
 
-def _finite(x: float) -> float:
-    if not math.isfinite(x):
+_DECIMAL_COMMA = re.compile(r"\d,\d")
+
+
+def parse_quantity(text: str):
+    """A pint quantity (or a plain number) from a string such as '470 mm'.
+
+    Raises:
+        ValueError: a decimal comma ('1,5 m' is ambiguous: pint would read 15 m), an
+            unparsable string, or a number too large for a float
+    """
+    if _DECIMAL_COMMA.search(text):
+        raise ValueError(f"{text!r} has a comma in a number: write a decimal point and no "
+                         "thousands separator")
+    if not text.strip():
+        raise ValueError("expected a number or a quantity, got an empty string")
+    try:
+        return _REGISTRY.Quantity(text)
+    except OverflowError:
+        raise ValueError(f"{text!r} is too large for a float") from None
+    except Exception as exc:  # pint raises several unrelated types for bad strings
+        raise ValueError(f"cannot read {text!r} as a quantity") from exc
+
+
+def _unit(unit: str):
+    """The pint quantity 1 `unit` ('' is dimensionless); ValueError for an unknown unit."""
+    q = parse_quantity(f"1 {unit}" if unit.strip() else "1")
+    return _REGISTRY.Quantity(float(q), "dimensionless") if isinstance(q, int | float) else q
+
+
+def unit_factor(unit: str, kind: str | None = None) -> float:
+    """Factor from `unit` to SI base units (the unit's magnitude in SI) [SI per unit].
+
+    Args:
+        unit: a unit string such as 'deg' or 'km/h' ('' for dimensionless)
+        kind: a key of SI_UNITS the unit must have the dimension of, or None for any
+    Raises:
+        ValueError: an unknown unit, or one of another dimension than `kind`
+    """
+    q = _unit(unit)
+    if kind is not None and q.dimensionality != _dimensionality(kind):
+        raise ValueError(f"{unit!r} is not a unit of {kind.replace('_', ' ')} (expected e.g. "
+                         f"'{SI_UNITS[kind] or '1'}')")
+    return float(q.to_base_units().magnitude)
+
+
+def same_dimension(unit_a: str, unit_b: str) -> bool:
+    """Whether two unit strings measure the same dimension; ValueError for an unknown unit."""
+    return _unit(unit_a).dimensionality == _unit(unit_b).dimensionality
+
+
+def _with_article(noun: str) -> str:
+    return f"{'an' if noun[:1] in 'aeiou' else 'a'} {noun}"
+
+
+def _finite(x) -> float:
+    """x as a float, ValueError when it is too large or not finite."""
+    try:
+        f = float(x)
+    except OverflowError:
+        raise ValueError("the number is too large for a float") from None
+    if not math.isfinite(f):
         raise ValueError("expected a finite number")
-    return x
+    return f
+
+
+@dataclass(frozen=True)
+class SIUnit:
+    """Marker in a field's annotation: the SI unit of the field's value (for listings)."""
+
+    kind: str
+
+    @property
+    def unit(self) -> str:
+        return SI_UNITS[self.kind]
 
 
 def Quantity(kind: str):
     """Annotated float type for pydantic fields of the given dimension (see SI_UNITS)."""
-    return Annotated[float, BeforeValidator(lambda v: to_si(v, kind))]
+    return Annotated[float, BeforeValidator(lambda v: to_si(v, kind)), SIUnit(kind)]
 
 
 Length = Quantity("length")

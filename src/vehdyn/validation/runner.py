@@ -152,15 +152,14 @@ def compare_channel(comp: Comparison, result: Result, t_meas: np.ndarray,
 
 def check_unit(comp: Comparison, channel_units: str) -> None:
     """ValueError when the measured column's unit is not of the channel's dimension."""
-    from ..units import _REGISTRY
+    from ..units import same_dimension
 
     unit = comp.measured.unit
     if not unit or not channel_units or channel_units == "1":
         return
     try:
-        same = (_REGISTRY.Quantity(1.0, unit).dimensionality
-                == _REGISTRY.Quantity(1.0, channel_units).dimensionality)
-    except Exception:  # pint raises several unrelated types for unknown units
+        same = same_dimension(unit, channel_units)
+    except ValueError:  # a unit pint does not know: the case's loader reports it
         return
     if not same:
         raise ValueError(f"{comp.channel}: measured unit {unit!r} is not of the channel's "
