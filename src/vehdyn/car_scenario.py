@@ -76,11 +76,19 @@ class CarScenario(Strict):
 
 
 def load_car_model(name_or_path: str | Path, overrides: list[str] | None = None,
-                   base: Path | None = None) -> CarParameters:
-    """Validated car parameters from a built-in name or a TOML path."""
+                   base: Path | None = None,
+                   command_line: list[str] | None = None) -> CarParameters:
+    """Validated car parameters from a built-in name or a TOML path.
+
+    Args:
+        overrides: 'key=value' changes to the model
+        command_line: those of the overrides given on the command line (errors name them);
+            default: all of them
+    """
     path = resources.resolve_model(name_or_path, base)
     data = apply_overrides(read_toml(path), overrides or [], str(path))
-    params = validate(CarParameters, data, str(path))
+    params = validate(CarParameters, data, str(path), prefix="model.",
+                      overrides=overrides if command_line is None else command_line)
     for key in ("front_wheels", "rear_wheels"):  # fail at load, naming the key
         try:
             load_tire(getattr(params, key).tire)
@@ -93,9 +101,11 @@ def load_car_scenario(path: Path, scen_over: list[str], model_over: list[str]
                       ) -> tuple[CarScenario, CarParameters]:
     """Scenario and car parameters, overrides applied."""
     data = apply_overrides(read_toml(path), scen_over, str(path))
-    scenario = validate(CarScenario, data, str(path), base=path.parent)
+    scenario = validate(CarScenario, data, str(path), base=path.parent, overrides=scen_over)
     overrides = [*scenario.model_overrides, *model_over]
-    return scenario, load_car_model(scenario.model, overrides, base=path.parent)
+    model_path = resources.model_of_scenario(scenario.model, path)
+    return scenario, load_car_model(model_path, overrides, base=path.parent,
+                                    command_line=model_over)
 
 
 def car_at_rest(model: str, scen_over: list[str], model_over: list[str]

@@ -8,12 +8,13 @@ from __future__ import annotations
 
 import ast
 import tomllib
+import typing
 from pathlib import Path
 from typing import Any, TypeVar
 
 from pydantic import BaseModel, ConfigDict, ValidationError
 
-from .errors import InputError
+from .errors import InputError, did_you_mean
 
 M = TypeVar("M", bound=BaseModel)
 
@@ -21,7 +22,9 @@ M = TypeVar("M", bound=BaseModel)
 class Strict(BaseModel):
     """Base of every schema: frozen, unknown keys rejected."""
 
-    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
+    # attribute docstrings become field descriptions (listed by `vehdyn keys`)
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False,
+                              use_attribute_docstrings=True)
 
 
 def read_toml(path: Path) -> dict[str, Any]:
@@ -106,20 +109,80 @@ def _deep_copy(d: Any) -> Any:
 
 
 def validate(schema: type[M], data: dict[str, Any], source: str,
-             base: Path | None = None) -> M:
+             base: Path | None = None, overrides: list[str] | None = None,
+             prefix: str = "") -> M:
     """Validate data against schema; the first error becomes a one-line InputError.
 
     Args:
         base: folder that relative file names inside the data (e.g. signal tables) are read from
+        overrides: the 'key=value' overrides applied to data: an error at one of their keys is
+            the command line's, reported with `prefix` (e.g. 'model.') before the key
     """
     try:
         return schema.model_validate(data, context={"base": base})
     except ValidationError as exc:
-        err = exc.errors()[0]
-        key = ".".join(str(p) for p in err["loc"])
-        msg = err["msg"].removeprefix("Value error, ")
-        if err["type"] == "extra_forbidden":
-            msg = "unknown key"
-        elif "input" in err and err["type"] != "missing" and repr(err["input"]) not in msg:
-            msg = f"{msg} (got {err['input']!r})"
-        raise InputError(msg, source=source, key=key) from None
+        raise _input_error(schema, exc.errors()[0], source, overrides or [], prefix) from None
+
+
+_ECHO_LIMIT = 60  # longest input repr quoted in an error line [characters]
+
+
+def _input_error(schema: type[BaseModel], err: dict, source: str, overrides: list[str],
+                 prefix: str) -> InputError:
+    key = ".".join(str(p) for p in err["loc"])
+    msg = err["msg"].removeprefix("Value error, ")
+    if err["type"] == "extra_forbidden":
+        msg = "unknown key" + did_you_mean(err["loc"][-1], _sibling_keys(schema, err["loc"]))
+    elif "input" in err and err["type"] != "missing":
+        echo = _short_repr(err["input"])
+        if echo and echo not in msg:
+            msg = f"{msg} (got {echo})"
+    set_keys = [o.partition("=")[0].strip() for o in overrides]
+    if key and any(_related(key, k) for k in set_keys):
+        return InputError(msg, source=COMMAND_LINE, key=prefix + key)
+    if not key and set_keys:
+        msg += " (with --set " + ", ".join(prefix + o for o in overrides) + ")"
+    return InputError(msg, source=source, key=key or None)
+
+
+COMMAND_LINE = "<command line>"
+
+
+def _related(key: str, override_key: str) -> bool:
+    """Whether an error at `key` concerns the overridden `override_key` (same, or one inside
+    the other)."""
+    return key == override_key or key.startswith(override_key + ".") or \
+        override_key.startswith(key + ".")
+
+
+def _short_repr(value: Any) -> str:
+    """A short quote of an input for an error line; '' for tables and long lists."""
+    if isinstance(value, dict) or (isinstance(value, list) and len(repr(value)) > _ECHO_LIMIT):
+        return ""
+    text = repr(value)
+    return text if len(text) <= _ECHO_LIMIT else text[:_ECHO_LIMIT - 3] + "..."
+
+
+def _sibling_keys(schema: type[BaseModel], loc: tuple) -> list[str]:
+    """Field names of the table that holds the key at loc (for suggestions)."""
+    model: type[BaseModel] | None = schema
+    for part in loc[:-1]:
+        field = model.model_fields.get(str(part)) if model is not None else None
+        if field is not None:  # else a list index or a dict key: the same model holds on
+            model = model_in_annotation(field.annotation)
+    return list(model.model_fields) if model is not None else []
+
+
+def _is_model(obj: Any) -> bool:
+    return isinstance(obj, type) and issubclass(obj, BaseModel)
+
+
+def model_in_annotation(annotation: Any) -> type[BaseModel] | None:
+    """The pydantic model inside an annotation (Optional, list, dict, Annotated), if one."""
+    if _is_model(annotation):
+        return annotation
+    for arg in typing.get_args(annotation):
+        found = model_in_annotation(arg)
+        if found is not None:
+            return found
+    return None

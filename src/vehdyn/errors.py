@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import difflib
+from typing import Any
+
 
 class InputError(Exception):
     """Bad user input: a file, the key path inside it and what was expected.
@@ -24,9 +27,28 @@ class InputError(Exception):
 
 
 class SimulationError(Exception):
-    """The solver failed; carries the simulated time reached and the partial result."""
+    """The solver failed or the user interrupted the run; carries the simulated time reached
+    [s] and the partial result (or None).
 
-    def __init__(self, message: str, time: float, partial=None):
+    Args:
+        message: what failed and its likely cause (one line)
+        interrupted: the user stopped the run (Ctrl-C) rather than the solver failing
+    """
+
+    def __init__(self, message: str, time: float, partial=None, interrupted: bool = False):
+        self.message = message
         self.time = time
         self.partial = partial
-        super().__init__(f"solver failed at t = {time:.4g} s: {message}")
+        self.interrupted = interrupted
+        what = "interrupted" if interrupted else "solver failed"
+        super().__init__(f"{what} at t = {time:.4g} s: {message}" if message else
+                         f"{what} at t = {time:.4g} s")
+
+
+def did_you_mean(word: Any, candidates: list[str]) -> str:
+    """' (did you mean 'x'?)' naming up to three close candidates, or ''."""
+    close = [repr(c) for c in difflib.get_close_matches(str(word), candidates, n=3, cutoff=0.6)]
+    if not close:
+        return ""
+    names = close[0] if len(close) == 1 else ", ".join(close[:-1]) + " or " + close[-1]
+    return f" (did you mean {names}?)"

@@ -6,7 +6,7 @@ from __future__ import annotations
 import tomllib
 from pathlib import Path
 
-from .errors import InputError
+from .errors import InputError, did_you_mean
 
 _PACKAGE_DATA = Path(__file__).parent / "_builtin"
 _CHECKOUT = Path(__file__).resolve().parents[2]
@@ -34,17 +34,30 @@ def _resolve(kind: str, name_or_path: str | Path, base: Path | None = None) -> P
     if text in known:
         return known[text]
     path = Path(text)
-    if base is not None and not path.is_absolute() and (base / path).is_file():
-        return base / path
-    if path.is_file():
-        return path
-    names = ", ".join(known) or "none"
-    raise InputError(f"no such file or built-in {kind[:-1]} (built-in: {names})", source=text)
+    candidates = [base / path] if base is not None and not path.is_absolute() else []
+    for candidate in [*candidates, path]:
+        if candidate.is_file():
+            return candidate
+        if candidate.is_dir():
+            raise InputError("is a folder, expected a TOML file", source=str(candidate))
+    what = kind.rstrip("s").replace("models/tire", "tyre")
+    hint = did_you_mean(path.stem if path.suffix == ".toml" else text, list(known))
+    listing = "" if hint else f" (built-in: {', '.join(known) or 'none'})"
+    raise InputError(f"no such file or built-in {what}{hint}{listing}", source=text)
 
 
 def resolve_model(name_or_path: str | Path, base: Path | None = None) -> Path:
     """Path of a model given by built-in name or path (relative paths also from `base`)."""
     return _resolve("models", name_or_path, base)
+
+
+def model_of_scenario(model: str, scenario_file: Path) -> Path:
+    """Path of the model a scenario file names; InputError naming the scenario's `model` key."""
+    try:
+        return resolve_model(model, scenario_file.parent)
+    except InputError as exc:
+        raise InputError(f"{model!r}: {exc.message}", source=str(scenario_file),
+                         key="model") from None
 
 
 def resolve_scenario(name_or_path: str | Path) -> Path:

@@ -118,7 +118,8 @@ def load_model(name_or_path: str | Path, overrides: list[str] | None = None,
     """Validated vehicle parameters from a built-in name or a TOML path."""
     path = resources.resolve_model(name_or_path, base)
     data = apply_overrides(read_toml(path), overrides or [], str(path))
-    return validate(TrackedVehicleParameters, data, str(path))
+    return validate(TrackedVehicleParameters, data, str(path), overrides=overrides,
+                    prefix="model.")
 
 
 def load_scenario(name_or_path: str | Path, overrides: list[str] | None = None
@@ -127,8 +128,8 @@ def load_scenario(name_or_path: str | Path, overrides: list[str] | None = None
     scen_over, model_over = split_overrides(overrides or [])
     path = resources.resolve_scenario(name_or_path)
     data = apply_overrides(read_toml(path), scen_over, str(path))
-    scenario = validate(TrackedScenario, data, str(path))
-    model = load_model(scenario.model, model_over, base=path.parent)
+    scenario = validate(TrackedScenario, data, str(path), overrides=scen_over)
+    model = load_model(resources.model_of_scenario(scenario.model, path), model_over)
     missing = [p for p in scenario.points if p not in model.points]
     if missing:
         raise InputError(f"hull points {missing} are not defined in the model's [points]",

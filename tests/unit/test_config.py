@@ -2,6 +2,7 @@ import pytest
 
 from vehdyn.config import apply_overrides
 from vehdyn.errors import InputError
+from vehdyn.resources import resolve_model
 from vehdyn.scenario import load_model, load_scenario
 
 
@@ -15,12 +16,21 @@ def test_override_without_equals_sign_names_the_item():
         apply_overrides({}, ["a.b"], "x")
 
 
-def test_unknown_key_error_names_file_and_key_path():
+def test_unknown_key_error_names_file_and_key_path(tmp_path):
+    text = resolve_model("pt91").read_text().replace("[hull]\n", "[hull]\ncolour = 1\n")
+    (tmp_path / "tank.toml").write_text(text)
     with pytest.raises(InputError) as err:
-        load_model("pt91", ["hull.colour=1"])
+        load_model(tmp_path / "tank.toml")
     line = err.value.one_line()
-    assert "pt91.toml" in line and "hull.colour" in line and "unknown key" in line
+    assert "tank.toml" in line and "hull.colour" in line and "unknown key" in line
     assert "\n" not in line
+
+
+def test_an_override_error_names_the_command_line_and_keeps_the_model_prefix():
+    with pytest.raises(InputError) as err:
+        load_scenario("pt91_obstacle_right", ["model.hull.mass_totl=1"])
+    assert err.value.one_line() == ("<command line>: model.hull.mass_totl: unknown key "
+                                    "(did you mean 'mass_total'?)")
 
 
 def test_negative_mass_is_rejected_with_key_path():
