@@ -16,7 +16,7 @@ from .analysis.manoeuvre_kpis import manoeuvre_kpis
 from .car_scenario import CarScenario
 from .core.dae import DaeReport, inspect_dae
 from .core.recorder import Recorder
-from .core.solver import progress_hook, run_stats, solve_dynamic, static_settings
+from .core.solver import INTERRUPTED, progress_hook, run_stats, solve_dynamic, solve_static
 from .driver.spec import DriverRun
 from .errors import SimulationError
 from .results import Result
@@ -78,15 +78,7 @@ class CarSimulation:
         self.tires.set_static(mbs)
         mbs.SetObjectParameter(self.car.steering.angle_constraint, "activeConnector", True)
         mbs.SetObjectParameter(self.car.steering.angle_constraint, "offset", 0.0)
-        exu.config.printToConsole = False  # Exudyn warns about the (relaxing) ODE1 tread states
-        try:
-            ok = mbs.SolveStatic(static_settings())
-        except (exu.SolverError, RuntimeError) as exc:
-            raise SimulationError(f"static equilibrium not found ({exc})", 0.0) from None
-        finally:
-            exu.config.printToConsole = True
-        if not ok:
-            raise SimulationError("static equilibrium not found", 0.0)
+        solve_static(mbs)
 
     def spring_extensions(self) -> dict[str, float]:
         """Spring length minus design length per corner in the current state [m]."""
@@ -185,6 +177,8 @@ class CarSimulation:
         result = self._result(rec.trimmed(), wall, error is None)
         if error is not None:
             t_fail = float(rec.time[-1]) if rec.count else 0.0
+            if error == INTERRUPTED:
+                raise SimulationError("", t_fail, result, interrupted=True)
             raise SimulationError(f"{error}; likely cause: step too large for the tyre or a "
                                   "wheel lifting off", t_fail, result)
         return result

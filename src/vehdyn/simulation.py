@@ -15,7 +15,7 @@ from .analysis.tracked_kpis import KPI_UNITS, tracked_kpis
 from .analysis.tracked_plots import plot_tracked
 from .core.dae import DaeReport, inspect_dae
 from .core.recorder import Recorder
-from .core.solver import progress_hook, run_stats, solve_dynamic, static_settings
+from .core.solver import INTERRUPTED, progress_hook, run_stats, solve_dynamic, solve_static
 from .errors import SimulationError
 from .results import Result
 from .road.disc_contact import DiscGroundContact
@@ -75,13 +75,7 @@ class Simulation:
             self.build()
         mbs = self.mbs
         self.vehicle.set_static_mode(mbs, True)
-        try:
-            ok = mbs.SolveStatic(static_settings())
-        except (exu.SolverError, RuntimeError) as exc:
-            raise SimulationError(f"static equilibrium not found ({exc}); check that every "
-                                  "wheel touches the ground at the start", 0.0) from None
-        if not ok:
-            raise SimulationError("static equilibrium not found", 0.0)
+        solve_static(mbs, "check that every wheel touches the ground at the start")
         q = mbs.systemData.GetODE2Coordinates()
         mbs.systemData.SetODE2Coordinates(q, configuration=exu.ConfigurationType.Initial)
         self.static_done = True
@@ -148,6 +142,8 @@ class Simulation:
         result = self._result(rec.trimmed(), wall, complete=error is None)
         if error is not None:
             t_fail = float(rec.time[-1]) if rec.count else 0.0
+            if error == INTERRUPTED:
+                raise SimulationError("", t_fail, result, interrupted=True)
             raise SimulationError(f"{error}; likely cause: step too large for the contact "
                                   "stiffness or a wheel leaving its profile", t_fail, result)
         return result

@@ -19,6 +19,8 @@ from dataclasses import dataclass
 import exudyn as exu
 import numpy as np
 
+from .exudyn_output import quiet_exudyn
+
 
 @dataclass
 class DaeReport:
@@ -108,7 +110,8 @@ def inspect_dae(mbs, rank_tolerance: float = 1e-9) -> DaeReport:
     settings.linearSolver.solverType = exu.LinearSolverType.EigenDense
     settings.staticSolver.verboseMode = 0
     solver = exu.MainSolverStatic()
-    solver.InitializeSolver(mbs, settings)
+    with quiet_exudyn():  # it warns about the ODE1 (tyre, engine) states
+        solver.InitializeSolver(mbs, settings)
     n = solver.GetODE2size()
     n_first_order = solver.GetODE1size()
     solver.ComputeMassMatrix(mbs)

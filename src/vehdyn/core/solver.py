@@ -8,14 +8,19 @@ Presets (both implicit, Exudyn's own integrators):
 
 from __future__ import annotations
 
+import contextlib
+import signal
+import threading
 import time
+from collections.abc import Iterator
 from typing import Annotated, Literal
 
 import exudyn as exu
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from ..config import Strict
 from ..units import Time
+from .exudyn_output import quiet_exudyn
 
 
 class SolverParameters(Strict):
@@ -34,6 +39,26 @@ class SolverParameters(Strict):
     """solve for static equilibrium before the dynamic run"""
     output_period: Annotated[Time, Field(gt=0.0)] = 0.01
     """spacing of the recorded channels [s]"""
+
+    @model_validator(mode="after")
+    def _sizes(self):
+        if self.step > self.end_time:
+            raise ValueError(f"step ({self.step:g} s) is larger than end_time "
+                             f"({self.end_time:g} s)")
+        if self.end_time / self.step > MAX_STEPS:
+            raise ValueError(f"end_time / step = {self.end_time / self.step:.3g} "
+                             f"steps, more than {MAX_STEPS:.0e}")
+        if self.end_time / self.output_period > MAX_OUTPUTS:
+            raise ValueError(f"end_time / output_period = "
+                             f"{self.end_time / self.output_period:.3g} output rows, more than "
+                             f"{MAX_OUTPUTS:.0e}")
+        return self
+
+
+MAX_STEPS = 1e8
+"""most time steps a run may ask for (a typo such as '1e-9 s' would otherwise hang)"""
+MAX_OUTPUTS = 1e7
+"""most output rows a run may ask for (each row holds every channel)"""
 
 
 def dynamic_settings(p: SolverParameters) -> exu.SimulationSettings:
@@ -84,21 +109,73 @@ def _common() -> exu.SimulationSettings:
     return ss
 
 
+def solve_static(mbs, hint: str = "") -> None:
+    """Exudyn's static solve with the preset, its console quiet.
+
+    Args:
+        hint: the likely cause named when no equilibrium is found
+    Raises:
+        SimulationError: no equilibrium found (one line, at t = 0)
+    """
+    from ..errors import SimulationError
+
+    why = ""
+    try:
+        with quiet_exudyn():
+            ok = mbs.SolveStatic(static_settings())
+    except (exu.SolverError, RuntimeError, ValueError) as exc:
+        ok, why = False, f" ({_last_line(str(exc).strip(), exc)})"
+    if not ok:
+        raise SimulationError(f"static equilibrium not found{why}{'; ' + hint if hint else ''}",
+                              0.0)
+
+
 def solve_dynamic(mbs, params: SolverParameters) -> tuple[str | None, float]:
     """Run Exudyn's dynamic solver with the preset; returns (the last line of Exudyn's error
     or None, wall time [s]). Exudyn's banner is silenced: callers print one line."""
     settings = dynamic_settings(params)
     wall = time.perf_counter()
     error = None
-    exu.config.printToConsole = False
+    with _sigint_seen() as seen:
+        try:
+            with quiet_exudyn():
+                mbs.SolveDynamic(settings, solverType=dynamic_solver_type(params))
+        except KeyboardInterrupt:
+            error = INTERRUPTED
+        except (exu.SolverError, RuntimeError, ValueError) as exc:
+            error = _last_line(str(exc).strip(), exc)
+    # Ctrl-C inside a Python user function reaches us as one of Exudyn's errors
+    return (INTERRUPTED if seen[0] else error), time.perf_counter() - wall
+
+
+@contextlib.contextmanager
+def _sigint_seen() -> Iterator[list[bool]]:
+    """Inside the block, Ctrl-C still raises KeyboardInterrupt and also sets the flag [0]
+    (Exudyn wraps exceptions of user functions in its own errors)."""
+    seen = [False]
+    if (threading.current_thread() is not threading.main_thread()
+            or signal.getsignal(signal.SIGINT) is not signal.default_int_handler):
+        yield seen  # not ours to change (a worker thread, or SIGINT handled elsewhere)
+        return
+
+    def handler(signum, frame):
+        seen[0] = True
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGINT, handler)
     try:
-        mbs.SolveDynamic(settings, solverType=dynamic_solver_type(params))
-    except (exu.SolverError, RuntimeError, ValueError) as exc:
-        text = str(exc).strip()
-        error = text.splitlines()[-1] if text else type(exc).__name__
+        yield seen
     finally:
-        exu.config.printToConsole = True
-    return error, time.perf_counter() - wall
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+
+
+INTERRUPTED = "interrupted (Ctrl-C)"
+"""the error solve_dynamic returns when the user interrupted the run"""
+
+
+def _last_line(text: str, exc: Exception) -> str:
+    lines = [line.strip() for line in text.splitlines() if line.strip()]
+    return lines[-1] if lines else type(exc).__name__
 
 
 def run_stats(mbs, simulated_time: float, wall: float, step: float) -> dict[str, float]:

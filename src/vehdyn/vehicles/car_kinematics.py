@@ -14,7 +14,7 @@ from scipy.spatial.transform import Rotation
 
 from ..core.assembly import add_generic_joint
 from ..core.ground_springs import GroundSprings
-from ..core.solver import static_settings
+from ..core.solver import solve_static
 from .car import CORNERS, build_car
 from .car_params import CarParameters
 
@@ -65,13 +65,7 @@ class KinematicsRig:
         self.actuators.update(mbs, k, np.zeros((4, 3, 3)), target)
         mbs.SetObjectParameter(self.car.steering.angle_constraint, "offset",
                                float(steering_wheel_angle))
-        exu.config.printToConsole = False  # Exudyn warns about the relaxing ODE1 states
-        try:
-            ok = mbs.SolveStatic(static_settings())
-        finally:
-            exu.config.printToConsole = True
-        if not ok:
-            raise RuntimeError("kinematics rig: no solution (travel beyond the mechanism?)")
+        solve_static(mbs, "kinematics rig: travel beyond the mechanism?")
         q = mbs.systemData.GetODE2Coordinates()
         centre = np.array([self.design[j] + q[i:i + 3] for j, i in enumerate(self._idx)])
         axes = np.array([Rotation.from_rotvec(q[i + 3:i + 6]).apply([0.0, 1.0, 0.0])
