@@ -1,24 +1,50 @@
-"""Command line: ``vehdyn run | info | dae | list`` (also ``python -m vehdyn``).
+"""Command line: ``vehdyn run | keys | info | dae | list | validate | identify | tire``
+(also ``python -m vehdyn``).
 
 Bad input prints one line (file, key path, what was expected) and exits with code 2; a solver
-failure prints one line, saves the partial result and exits with code 1.
+failure prints one line, saves the partial result and exits with code 1; Ctrl-C saves the
+partial result and exits with code 130 (see vehdyn.console for all exit codes).
 """
 
 from __future__ import annotations
 
-import json
-import sys
-from contextlib import contextmanager
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
-from . import resources
-from .errors import InputError, SimulationError
+from . import __version__, resources
+from .console import (
+    EXIT_FAILED,
+    OneLineErrors,
+    StepReporter,
+    fail,
+    fallback_path,
+    json_text,
+    progress_bar,
+    stdout_kept_for,
+    user_errors,
+    writable_folder,
+    writable_output,
+)
+from .errors import SimulationError
 
-app = typer.Typer(add_completion=False, no_args_is_help=True,
-                  help="Multibody vehicle dynamics on Exudyn.")
+
+def _show_version(value: bool) -> None:
+    if value:
+        typer.echo(f"vehdyn {__version__}")
+        raise typer.Exit()
+
+
+app = typer.Typer(cls=OneLineErrors, add_completion=False, no_args_is_help=True,
+                  pretty_exceptions_enable=False, help="Multibody vehicle dynamics on Exudyn.")
+
+
+@app.callback()
+def _main_options(version: Annotated[bool, typer.Option(
+        "--version", callback=_show_version, is_eager=True,
+        help="print the version and exit")] = False) -> None:
+    """Multibody vehicle dynamics on Exudyn."""
 
 
 def _register_subcommands() -> None:
@@ -26,86 +52,94 @@ def _register_subcommands() -> None:
 
     app.add_typer(tire_app, name="tire")
 
+
 SetOption = Annotated[list[str] | None, typer.Option(
     "--set", help="override a parameter: key.path=value (model.key.path for the vehicle)")]
 JsonOption = Annotated[bool, typer.Option("--json", help="print one JSON object")]
-
-
-@contextmanager
-def _user_errors():
-    """Turn expected failures into one line on stderr and an exit code."""
-    try:
-        yield
-    except InputError as exc:
-        typer.echo(f"error: {exc.one_line()}", err=True)
-        raise typer.Exit(2) from None
-    except SimulationError as exc:
-        typer.echo(f"error: {exc}", err=True)
-        raise typer.Exit(1) from None
-
-
-def _progress_bar(quiet: bool, total: float):
-    """tqdm on stderr when wanted and stderr is a terminal; returns (callback, close)."""
-    if quiet or not sys.stderr.isatty():
-        return None, lambda: None
-    from tqdm import tqdm
-
-    bar = tqdm(total=100, unit="%", desc="simulating", file=sys.stderr, leave=False)
-
-    def update(fraction: float) -> None:
-        bar.update(round(100 * fraction) - bar.n)
-
-    return update, bar.close
-
-
-def _check_output(path: Path | None, suffixes: tuple[str, ...], option: str) -> None:
-    if path is not None and path.suffix not in suffixes:
-        raise InputError(f"expected a file ending in {' or '.join(suffixes)}",
-                         source="<command line>", key=option)
+QuietOption = Annotated[bool, typer.Option("--quiet", help="no progress on stderr")]
 
 
 @app.command()
 def run(scenario: Annotated[str, typer.Argument(help="built-in scenario name or TOML path")],
         out: Annotated[Path | None, typer.Option(help="results file (.nc or .csv)")] = None,
         plot: Annotated[Path | None, typer.Option(help="figure file (.png)")] = None,
-        set_: SetOption = None,
-        quiet: Annotated[bool, typer.Option("--quiet", help="no progress bar")] = False,
+        set_: SetOption = None, quiet: QuietOption = False,
         as_json: JsonOption = False) -> None:
     """Run a scenario: summary with wall time, real-time factor and KPIs on stdout."""
     from .simulations import open_scenario
 
-    with _user_errors():
-        _check_output(out, (".nc", ".csv"), "--out")
-        _check_output(plot, (".png",), "--plot")
+    with user_errors():
+        writable_output(out, (".nc", ".csv"), "--out")
+        writable_output(plot, (".png",), "--plot")
         sim = open_scenario(scenario, set_ or [])
-        scen = sim.scenario
-        progress, close = _progress_bar(quiet, scen.solver.end_time)
+        progress, close = progress_bar(quiet)
         sim.progress = progress
         try:
             result = sim.run()
-        except SimulationError as exc:
+        except (SimulationError, KeyboardInterrupt) as exc:
             close()
-            if exc.partial is not None:
-                _write(exc.partial, out, plot)
-                typer.echo(f"partial result up to t = {exc.time:.4g} s saved", err=True)
-            raise
+            raise _with_partial_saved(exc, out, sim.scenario.name) from None
         close()
-        _write(result, out, plot)
-    _print_summary(result.summary(), as_json, scen.name)
+    problems = _write(result, out, plot, sim.scenario.name)
+    _print_summary(result.summary(), as_json, sim.scenario.name)
+    if problems:
+        for line in problems:
+            typer.echo(f"error: {line}", err=True)
+        raise typer.Exit(EXIT_FAILED)
 
 
-def _write(result, out: Path | None, plot: Path | None) -> None:
-    if out is not None:
-        out.parent.mkdir(parents=True, exist_ok=True)
+def _with_partial_saved(exc: BaseException, out: Path | None, name: str) -> BaseException:
+    """The run's error, its message telling where the partial result went."""
+    if not isinstance(exc, SimulationError):  # Ctrl-C outside the solver: nothing to save
+        return exc
+    if exc.partial is None or not exc.partial.data.sizes.get("time", 0):
+        return exc
+    if out is None:
+        where = "not saved (give --out to keep partial results)"
+    else:
+        path, problem = _save(exc.partial, out, name)
+        where = f"saved to {path}" if problem is None else f"lost: {problem}"
+    message = f"{exc.message}; " if exc.message else ""
+    return SimulationError(f"{message}partial result {where}", exc.time, exc.partial,
+                           exc.interrupted)
+
+
+def _save(result, out: Path, name: str) -> tuple[Path, str | None]:
+    """Write the result to out, or to a fallback file when out fails: (path written, problem
+    with out or None)."""
+    try:
         result.save(out)
+        return out, None
+    except OSError as exc:
+        fallback = fallback_path(name, out.suffix)
+        try:
+            result.save(fallback)
+        except OSError as again:
+            return out, f"could not write {out} ({exc.strerror or exc}) nor {fallback} " \
+                        f"({again.strerror or again})"
+        return fallback, f"could not write {out} ({exc.strerror or exc}); saved to {fallback}"
+
+
+def _write(result, out: Path | None, plot: Path | None, name: str) -> list[str]:
+    """Write the results file first, then the figure; the problems, one line each (a failing
+    figure never costs the data)."""
+    problems = []
+    if out is not None:
+        _, problem = _save(result, out, name)
+        if problem:
+            problems.append(problem)
     if plot is not None:
-        plot.parent.mkdir(parents=True, exist_ok=True)
-        result.plot(plot)
+        try:
+            result.plot(plot)
+        except Exception as exc:  # noqa: BLE001 - a figure must never lose a finished run
+            problems.append(f"could not draw the figure {plot} ({type(exc).__name__}: {exc})"
+                            .splitlines()[0])
+    return problems
 
 
 def _print_summary(summary: dict, as_json: bool, name: str) -> None:
     if as_json:
-        typer.echo(json.dumps({"scenario": name, **summary}))
+        typer.echo(json_text({"scenario": name, **summary}))
         return
     typer.echo(f"scenario             {name}")
     typer.echo(f"simulated time       {summary['simulated_time']:.3f} s")
@@ -118,6 +152,8 @@ def _print_summary(summary: dict, as_json: bool, name: str) -> None:
     typer.echo("KPIs:")
     for k, v in summary["kpis"].items():
         typer.echo(f"  {k:<34} {v:14.6g} {summary['kpi_units'].get(k, '')}")
+    for note in summary.get("notes", []):
+        typer.echo(f"note: {note}")
 
 
 def _simulation_for(name: str, overrides: list[str]):
@@ -142,13 +178,39 @@ def _is_model_file(name: str) -> bool:
 
 
 @app.command()
+def keys(scenario: Annotated[str, typer.Argument(help="scenario or model (name or TOML path)")],
+         set_: SetOption = None, as_json: JsonOption = False) -> None:
+    """Every key `--set` accepts for a scenario, with its current value (SI), unit and
+    description; `model.` keys change the vehicle."""
+    from .parameter_keys import parameter_keys
+
+    with user_errors(), stdout_kept_for(as_json):
+        sim = _simulation_for(scenario, set_ or [])
+        listing = parameter_keys(sim.scenario) + parameter_keys(_model_of(sim), "model.")
+    if as_json:
+        typer.echo(json_text([vars(k) for k in listing]))
+        return
+    width = max(len(k.key) for k in listing)
+    for k in listing:
+        value = f"{k.value:.6g}" if isinstance(k.value, float) else str(k.value)
+        unit = f" {k.unit}" if k.unit else ""
+        typer.echo(f"{k.key:<{width}}  {value}{unit}"
+                   f"{'  # ' + k.description if k.description else ''}")
+
+
+def _model_of(sim):
+    """The vehicle parameters of a simulation (tracked: .model, car: .params)."""
+    return getattr(sim, "params", None) or sim.model
+
+
+@app.command()
 def info(model_or_scenario: Annotated[str, typer.Argument(help="model or scenario")],
          set_: SetOption = None, as_json: JsonOption = False) -> None:
     """Bodies, joints, force elements, coordinates n, constraints m, DOF, mass, CG."""
-    with _user_errors():
+    with user_errors(), stdout_kept_for(as_json):
         data = _simulation_for(model_or_scenario, set_ or []).info()
     if as_json:
-        typer.echo(json.dumps(data))
+        typer.echo(json_text(data))
         return
     typer.echo(f"model                  {data['model']}")
     typer.echo(f"bodies                 {data['n_bodies']} "
@@ -171,14 +233,17 @@ def dae(model_or_scenario: Annotated[str, typer.Argument(help="model or scenario
         save: Annotated[Path | None, typer.Option(help="write M, B, lambda, g, h' (.npz)")] = None,
         set_: SetOption = None, as_json: JsonOption = False) -> None:
     """The DAE M h' - B^T lambda = g, B h' = gamma* at static equilibrium (seed eq. (7))."""
-    with _user_errors():
-        _check_output(save, (".npz",), "--save")
+    with user_errors(), stdout_kept_for(as_json):
+        writable_output(save, (".npz",), "--save")
         report = _simulation_for(model_or_scenario, set_ or []).dae()
-        if save is not None:
-            report.save(save)
     s = report.summary()
+    if save is not None:
+        try:
+            report.save(save)
+        except OSError as exc:
+            raise fail(f"could not write {save} ({exc.strerror or exc})", EXIT_FAILED) from None
     if as_json:
-        typer.echo(json.dumps(s))
+        typer.echo(json_text(s))
         return
     typer.echo(f"coordinates n             {s['n']}")
     typer.echo(f"constraint equations m    {s['m']} (rank {s['rank_B']})")
@@ -189,52 +254,77 @@ def dae(model_or_scenario: Annotated[str, typer.Argument(help="model or scenario
     typer.echo(f"max |h'| at equilibrium   {s['max_abs_acceleration']:.3e}")
 
 
+ReportOption = Annotated[Path | None, typer.Option("--report", help="folder for the HTML report")]
+
+
 @app.command("validate")
 def validate_cases(
         cases: Annotated[list[str] | None, typer.Argument(
             help="case names or folders (default: all shipped cases)")] = None,
-        report: Annotated[Path | None, typer.Option(
-            "--report", help="folder for the HTML report")] = None) -> None:
+        report: ReportOption = None, quiet: QuietOption = False) -> None:
     """Run validation cases, print their metrics; exit 1 when a case fails its criteria."""
     from .validation.case import load_case, shipped_cases
     from .validation.quantities import Context
-    from .validation.report import table_lines, write_html
+    from .validation.report import table_lines
     from .validation.runner import run_case
 
-    with _user_errors():
+    with user_errors():
+        writable_folder(report, "--report")
         selected = [load_case(c) for c in cases] if cases else shipped_cases()
         context = Context()
-        results = [run_case(c, context=context) for c in selected]
+        step = StepReporter("validate", len(selected), quiet)
+        results = []
+        for case in selected:
+            results.append(run_case(case, context=context))
+            step(f"{case.name}: {results[-1].status}")
+        step.close()
     for line in table_lines(results):
         typer.echo(line)
-    if report is not None:
-        typer.echo(f"report: {write_html(results, report)}")
+    _write_report(report, results)
     if any(r.status in ("fail", "error") for r in results):
-        raise typer.Exit(1)
+        raise typer.Exit(EXIT_FAILED)
+
+
+def _write_report(folder: Path | None, results, fit=None) -> None:
+    """The HTML report, when asked; a report that cannot be written is one error line
+    (the printed results stand)."""
+    from .validation.report import write_html
+
+    if folder is None:
+        return
+    try:
+        typer.echo(f"report: {write_html(results, folder, fit)}")
+    except OSError as exc:
+        raise fail(f"could not write the report in {folder} ({exc.strerror or exc})",
+                   EXIT_FAILED) from None
 
 
 @app.command("identify")
 def identify_case(
         case: Annotated[str, typer.Argument(help="case name or folder with an [identify] table")],
-        report: Annotated[Path | None, typer.Option(
-            "--report", help="folder for the HTML report of the held-out window")] = None,
-) -> None:
+        report: ReportOption = None, quiet: QuietOption = False) -> None:
     """Fit the case's parameters (least squares) on its training window; print estimates
-    with 95 % confidence intervals and the scores on the held-out window."""
+    with 95 % confidence intervals and the scores on the held-out window; exit 1 when the
+    held-out scores miss the case's criteria."""
     from .validation.case import load_case
     from .validation.identify import identify
-    from .validation.report import table_lines, write_html
+    from .validation.report import table_lines
 
-    with _user_errors():
+    with user_errors():
+        writable_folder(report, "--report")
         loaded = load_case(case)
+        if loaded.spec.identify is None or loaded.spec.data is None:
+            identify(loaded)  # raises the InputError naming the missing table
         if loaded.data_path() is None:
             typer.echo(f"skipped: data file {loaded.spec.data.file} not found", err=True)
             raise typer.Exit(0)
+        step = StepReporter("identify", loaded.spec.identify.max_evaluations, quiet)
         try:
-            fit = identify(loaded)
+            fit = identify(loaded, progress=step)
         except (ValueError, KeyError) as exc:  # e.g. a unit or channel the data lacks
-            typer.echo(f"error: {loaded.name}: {exc}", err=True)
-            raise typer.Exit(1) from None
+            raise fail(f"{loaded.name}: {exc}", EXIT_FAILED) from None
+        finally:
+            step.close()
     typer.echo(f"{fit.case}: {fit.evaluations} simulations, training residual RMS "
                f"{fit.train_rms:.3f} (normalised)")
     for e in fit.estimates:
@@ -245,8 +335,9 @@ def identify_case(
     typer.echo("held-out window:")
     for line in table_lines([fit.test]):
         typer.echo(line)
-    if report is not None:
-        typer.echo(f"report: {write_html([fit.test], report, fit)}")
+    _write_report(report, [fit.test], fit)
+    if fit.test.status in ("fail", "error"):
+        raise typer.Exit(EXIT_FAILED)
 
 
 @app.command("list")

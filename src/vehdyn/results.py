@@ -40,16 +40,28 @@ class Result:
         return list(self.data.data_vars)
 
     def to_netcdf(self, path: str | Path) -> None:
-        """Write the channels, KPIs and stats (as attributes) to a netCDF file."""
+        """Write the channels, KPIs (values and units) and stats as attributes to a netCDF
+        file."""
         ds = self.data.copy()
         ds.attrs.update({f"kpi.{k}": float(v) for k, v in self.kpis.items()})
+        ds.attrs.update({f"kpi_unit.{k}": u for k, u in self.kpi_units.items()
+                         if k in self.kpis})
         ds.attrs.update({f"stat.{k}": float(v) for k, v in self.stats.items()})
         ds.attrs["complete"] = int(self.complete)
         ds.to_netcdf(path, engine="h5netcdf")
 
     def to_csv(self, path: str | Path) -> None:
-        """Write a CSV: column 'time' then one column per channel (SI units)."""
-        self.to_dataframe().to_csv(path, index=False)
+        """Write a CSV: column 'time [s]' then one column per channel, its SI unit in the
+        header ('hull.pitch [rad]')."""
+        frame = self.to_dataframe()
+        frame.columns = [self._labelled(c) for c in frame.columns]
+        frame.to_csv(path, index=False)
+
+    def _labelled(self, column: str) -> str:
+        """'name [unit]' of a channel or coordinate ('[1]' when dimensionless)."""
+        attrs = self.data[column].attrs if column in self.data.variables else {}
+        unit = attrs.get("units", "s" if column == "time" else "")
+        return f"{column} [{unit or '1'}]"
 
     def to_dataframe(self) -> pd.DataFrame:
         """Channels as a DataFrame with a 'time' column."""

@@ -4,6 +4,7 @@ import json
 import tomllib
 
 import numpy as np
+import pandas as pd
 import pytest
 import xarray as xr
 from typer.testing import CliRunner
@@ -46,8 +47,9 @@ def test_run_text_summary_and_csv(tmp_path):
                  "--quiet")
     assert res.exit_code == 0, res.output
     assert "real-time factor" in res.stdout and "peak_pitch" in res.stdout
-    data = np.genfromtxt(out, delimiter=",", names=True)
-    assert data["time"][-1] == pytest.approx(1.0)
+    data = pd.read_csv(out)
+    assert data["time [s]"].iloc[-1] == pytest.approx(1.0)
+    assert {"hull.pitch [rad]", "wheel_L1.fz [N]", "hull.az [m/s^2]"} <= set(data.columns)
 
 
 def test_scenario_given_as_a_path(tmp_path):

@@ -74,8 +74,10 @@ def test_exports_round_trip(obstacle_run, tmp_path):
     np.testing.assert_allclose(back["hull.pitch"].values, obstacle_run["hull.pitch"].values)
     assert back["hull.pitch"].attrs["units"] == "rad"
     assert back.attrs["kpi.peak_pitch"] == pytest.approx(obstacle_run.kpis["peak_pitch"])
+    assert back.attrs["kpi_unit.peak_pitch"] == "rad"
     header = csv.read_text().splitlines()[0].split(",")
-    assert header[0] == "time" and len(header) == 1 + len(obstacle_run.channels)
+    assert header[0] == "time [s]" and len(header) == 1 + len(obstacle_run.channels)
+    assert "hull.pitch [rad]" in header
 
 
 def test_kpis_are_consistent_with_the_channels(obstacle_run):

@@ -32,12 +32,12 @@ def evaluate(tire: Annotated[str, typer.Argument(help="built-in tyre name or TOM
              combination: Combine = "normalized",
              as_json: Annotated[bool, typer.Option("--json")] = False) -> None:
     """Fx, Fy, Mz (and the slips used) of a rolling tyre on a flat road."""
-    from ..cli import _user_errors
+    from ..console import user_errors
     from ..units import to_si
     from .evaluate import flat_road_forces
     from .params import load_tire
 
-    with _user_errors():
+    with user_errors():
         _check(combination)
         params = load_tire(tire)
         try:
@@ -76,11 +76,11 @@ def curves(tire: Annotated[str, typer.Argument(help="built-in tyre name or TOML 
            out: Annotated[Path, typer.Option(help="figure file (.png)")],
            combination: Combine = "normalized") -> None:
     """Plot Fx(sx), Fy(alpha), Mz(alpha) at 0.5, 1 and 2 FzN and the combined-slip diagram."""
-    from ..cli import _user_errors
+    from ..console import user_errors
     from .params import load_tire
     from .plots import plot_curves
 
-    with _user_errors():
+    with user_errors():
         _check(combination)
         if out.suffix != ".png":
             raise InputError("expected a file ending in .png", "<command line>", "--out")

@@ -9,12 +9,13 @@ narrow, and they mean little for an estimate that sits on a bound."""
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.optimize import least_squares
 
-from ..errors import SimulationError
+from ..errors import InputError
 from .case import Case
 from .measurement import read_measurement, si_factor
 from .runner import CaseResult, run_case, simulate
@@ -57,8 +58,9 @@ def _overrides(case: Case, x: np.ndarray) -> list[str]:
                                                     strict=True)]
 
 
-def residuals_for(case: Case, window) -> callable:
-    """Function of the parameter vector [SI] returning the normalised residuals on window."""
+def residuals_for(case: Case, window, progress=None) -> Callable[[np.ndarray], np.ndarray]:
+    """Function of the parameter vector [SI] returning the normalised residuals on window;
+    progress(message) is called after each simulation (or None)."""
     data_file = case.data_path()
     comps = case.spec.compare
     t_meas, columns = read_measurement(data_file, case.spec.data, [c.measured for c in comps])
@@ -75,22 +77,33 @@ def residuals_for(case: Case, window) -> callable:
         for c, scale in zip(comps, scales, strict=True):
             sim = np.interp(t, res.data["time"].values, res.data[c.channel].values)
             out.append((sim - columns[c.measured.column][keep]) / scale)
-        return np.concatenate(out)
+        res = np.concatenate(out)
+        if progress is not None:
+            progress(f"training RMS {math.sqrt(float(np.mean(res ** 2))):.4f}")
+        return res
 
     return residuals
 
 
-def identify(case: Case) -> Identification:
-    """Fit the case's parameters on its training window, score them on the test window."""
+def identify(case: Case, progress=None) -> Identification:
+    """Fit the case's parameters on its training window, score them on the test window.
+
+    Args:
+        progress: callable(message) after each simulation, or None
+    Raises:
+        InputError: the case has no [identify] table or no [data]
+    """
     spec = case.spec.identify
-    if spec is None:
-        raise SimulationError(f"case {case.name} has no [identify] table", 0.0)
+    if spec is None or case.spec.data is None:
+        missing = "identify" if spec is None else "data"
+        raise InputError(f"case {case.name} has no [{missing}] table: nothing to fit",
+                         source=str(case.folder / "case.toml"), key=missing)
     factors = np.array([si_factor(p.unit) for p in spec.parameters])
     x0 = np.array([p.initial for p in spec.parameters]) * factors
     lo = np.array([p.lower for p in spec.parameters]) * factors
     hi = np.array([p.upper for p in spec.parameters]) * factors
     scale = np.abs(x0) + (x0 == 0.0)
-    residuals = residuals_for(case, spec.train)
+    residuals = residuals_for(case, spec.train, progress)
     # solve in x / scale so that parameters of any unit take comparable steps; a 1 %
     # difference step stays clear of the simulation's round-off, tight tolerances because
     # each evaluation is a whole simulation and stopping early costs more than one more step
