@@ -1,0 +1,111 @@
+"""Regression reference of every shipped scenario: KPIs and channels, written before code is
+moved and compared after (the vehicle-runtime redesign must give the same answers).
+
+    python tools/regression_reference.py record reference.nc       # before
+    python tools/regression_reference.py compare reference.nc      # after: differences
+
+The file holds one netCDF group per scenario (all channels at the output period, KPIs and
+run facts as attributes) and, in its global attributes, the git commit and date it was made
+at. `compare` prints, per scenario, the largest relative difference of every KPI and channel
+(relative to the channel's largest magnitude) and lists those above the tolerance.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+import vehdyn
+from vehdyn import resources
+
+
+def _commit() -> str:
+    try:
+        return subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
+                              check=True, cwd=Path(__file__).parent).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def _run(name: str) -> xr.Dataset:
+    res = vehdyn.run(name)
+    ds = res.data.copy()
+    ds.attrs = {f"kpi.{k}": float(v) for k, v in res.kpis.items()}
+    ds.attrs["wall_time"] = float(res.stats["wall_time"])
+    return ds
+
+
+def record(path: Path, names: list[str]) -> None:
+    """Run each scenario and write its channels and KPIs to a group of `path`."""
+    stamp = {"commit": _commit(), "date": time.strftime("%Y-%m-%d %H:%M:%S"),
+             "vehdyn": vehdyn.__version__}
+    xr.Dataset(attrs=stamp).to_netcdf(path, engine="h5netcdf", mode="w")
+    for name in names:
+        ds = _run(name)
+        ds.to_netcdf(path, engine="h5netcdf", mode="a", group=name)
+        print(f"{name}: {ds.sizes['time']} samples, {len(ds.data_vars)} channels, "
+              f"{ds.attrs['wall_time']:.1f} s", flush=True)
+
+
+def _relative(a: np.ndarray, b: np.ndarray) -> float:
+    scale = max(float(np.nanmax(np.abs(a))), 1e-12) if a.size else 1.0
+    if a.shape != b.shape:
+        return math.inf
+    both_nan = np.isnan(a) & np.isnan(b)
+    diff = np.where(both_nan, 0.0, np.abs(a - b))
+    return float(np.nanmax(np.where(np.isnan(diff), np.inf, diff))) / scale if a.size else 0.0
+
+
+def compare(path: Path, names: list[str], tolerance: float) -> int:
+    """Rerun each scenario and compare with the reference; the number of differences."""
+    head = xr.open_dataset(path, engine="h5netcdf")
+    print(f"reference: commit {head.attrs['commit']} of {head.attrs['date']}")
+    failures = 0
+    for name in names:
+        ref = xr.open_dataset(path, engine="h5netcdf", group=name)
+        new = _run(name)
+        rows = []
+        for key, value in ref.attrs.items():
+            if key.startswith("kpi."):
+                got = new.attrs.get(key, math.nan)
+                both_nan = math.isnan(value) and math.isnan(got)
+                rel = 0.0 if both_nan else abs(got - value) / max(abs(value), 1e-12)
+                rows.append((key, rel))
+        for var in ref.data_vars:
+            rows.append((var, _relative(ref[var].values, new[var].values)
+                         if var in new else math.inf))
+        missing_new = sorted(set(new.data_vars) - set(ref.data_vars))
+        bad = [(k, r) for k, r in rows if not r <= tolerance]
+        worst = max(rows, key=lambda kr: kr[1])
+        print(f"{name}: {len(rows)} compared, worst {worst[0]} {worst[1]:.2e}, "
+              f"{len(bad)} above {tolerance:g}" + (f", new channels {missing_new}"
+                                                   if missing_new else ""))
+        for k, r in sorted(bad, key=lambda kr: -kr[1])[:15]:
+            print(f"    {k}: {r:.3e}")
+        failures += len(bad)
+    return failures
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("mode", choices=["record", "compare"])
+    parser.add_argument("file", type=Path)
+    parser.add_argument("--scenario", action="append", help="only these (default: all shipped)")
+    parser.add_argument("--tolerance", type=float, default=1e-6)
+    args = parser.parse_args()
+    names = args.scenario or list(resources.builtin("scenarios"))
+    if args.mode == "record":
+        record(args.file, names)
+    else:
+        sys.exit(1 if compare(args.file, names, args.tolerance) else 0)
+
+
+if __name__ == "__main__":
+    main()
