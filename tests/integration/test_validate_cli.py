@@ -38,7 +38,7 @@ def test_a_case_that_misses_its_criteria_exits_1(tmp_path):
 
 def test_identify_needs_an_identify_table(tmp_path):
     res = CliRunner().invoke(app, ["identify", str(cases_folder() / "sedan_step_steer_15")])
-    assert res.exit_code == 1 and "no [identify] table" in res.output
+    assert res.exit_code == 2 and "no [identify] table" in res.output
 
 
 def test_identify_skips_a_case_whose_data_is_absent(tmp_path):
