@@ -1,0 +1,210 @@
+"""The road of a scenario, for every vehicle kind: a level base with friction `mu`, obstacles
+laid across lateral bands, and friction zones.
+
+    [road]
+    mu = 1.0
+    [[road.obstacles]]                       # under the right track / right wheels
+    shape = "trapezoid"                      # step | ramp | trapezoid | cosine
+    x = "8 m"                                # where it starts along global x
+    height = "0.30 m"
+    rise_length = "0.4 m"                    # trapezoid and ramp flanks
+    top_length = "1.0 m"
+    fall_length = "0.4 m"
+    y_max = "0 m"                            # lateral band [y_min, y_max] it covers
+    [[road.friction]]                        # e.g. ice on the right half from x = 0
+    mu = 0.05
+    x_min = "0 m"
+    y_max = "0 m"
+
+Tyres see ``height``, ``normal`` and ``mu`` at any point (road.surface.Road); road-wheel discs of
+a tracked vehicle see the polyline under their lateral position (``profile_under``). Heights of
+obstacles that cover the same point add up. Global axes ISO 8855 (z up), SI units.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+import numpy as np
+from pydantic import Field, model_validator
+
+from ..config import Strict
+from ..units import Length
+from . import profile
+from .profile import GroundProfile
+
+COSINE_SEGMENTS = 64
+"""straight segments a cosine obstacle is sampled into for disc contact [-]"""
+
+_FAR = 1.0e6  # "unbounded" lateral and longitudinal extent [m]
+
+
+class ObstacleSpec(Strict):
+    """An obstacle across a lateral band: 'step' (a vertical face at x, the ground stays
+    `height` higher after it), 'ramp' (rises over rise_length, then stays higher),
+    'trapezoid' (rise, flat top, fall back; zero flank lengths give a block), 'cosine'
+    (z = h (1 - cos(2 pi s))/2 over `length`)."""
+
+    shape: Literal["step", "ramp", "trapezoid", "cosine"]
+    x: Length
+    """where the obstacle starts along global x [m]"""
+    height: Length
+    """obstacle height [m] (negative for a dip)"""
+    rise_length: Annotated[Length, Field(ge=0.0)] = 0.0
+    """horizontal length of the rising flank [m] (trapezoid, ramp)"""
+    top_length: Annotated[Length, Field(ge=0.0)] = 0.0
+    """length of the flat top [m] (trapezoid)"""
+    fall_length: Annotated[Length, Field(ge=0.0)] = 0.0
+    """horizontal length of the falling flank [m] (trapezoid)"""
+    length: Annotated[Length, Field(gt=0.0)] = 0.5
+    """length of a cosine obstacle [m]"""
+    y_min: Length = -_FAR
+    """right edge of the band the obstacle covers [m]"""
+    y_max: Length = _FAR
+    """left edge of the band [m]"""
+
+    @model_validator(mode="after")
+    def _band(self):
+        if self.y_min >= self.y_max:
+            raise ValueError(f"y_min ({self.y_min:g} m) must be below y_max ({self.y_max:g} m)")
+        if self.shape == "ramp" and self.rise_length == 0.0:
+            raise ValueError("a ramp needs rise_length > 0 (shape = 'step' for a vertical face)")
+        return self
+
+    @property
+    def x_end(self) -> float:
+        """Where the obstacle's shape ends along x [m] (a step or a ramp stays high beyond,
+        and what follows stands on it)."""
+        if self.shape == "step":
+            return self.x
+        if self.shape == "ramp":
+            return self.x + self.rise_length
+        if self.shape == "cosine":
+            return self.x + self.length
+        return self.x + self.rise_length + self.top_length + self.fall_length
+
+    def covers(self, y: float) -> bool:
+        """Whether the lateral position y [m] lies in the obstacle's band."""
+        return self.y_min <= y <= self.y_max
+
+    def polyline(self) -> GroundProfile:
+        """The obstacle's x-z polyline (a cosine sampled into COSINE_SEGMENTS segments)."""
+        match self.shape:
+            case "step":
+                return profile.step(self.x, self.height)
+            case "ramp":
+                return profile.ramp(self.x, self.height, self.rise_length)
+            case "trapezoid":
+                return profile.trapezoid(self.x, self.height, self.rise_length,
+                                         self.top_length, self.fall_length)
+            case _:
+                s = np.linspace(0.0, 1.0, COSINE_SEGMENTS + 1)
+                z = 0.5 * self.height * (1.0 - np.cos(2.0 * np.pi * s))
+                return GroundProfile(np.column_stack([self.x + s * self.length, z]))
+
+    def height_and_slope(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Height [m] and slope dz/dx [-] of the obstacle at x [m] (inside its band)."""
+        if self.shape == "cosine":
+            s = (x - self.x) / self.length
+            on = (s >= 0.0) & (s <= 1.0)
+            z = np.where(on, 0.5 * self.height * (1.0 - np.cos(2.0 * np.pi * s)), 0.0)
+            slope = np.where(on, np.pi * self.height / self.length * np.sin(2.0 * np.pi * s),
+                             0.0)
+            return z, slope
+        points = self.polyline().points
+        z = np.interp(x, points[:, 0], points[:, 1])
+        dx = np.diff(points[:, 0])
+        seg_slope = np.divide(np.diff(points[:, 1]), dx, out=np.zeros_like(dx), where=dx > 0)
+        i = np.clip(np.searchsorted(points[:, 0], x, side="right") - 1, 0, len(dx) - 1)
+        return z, seg_slope[i]
+
+
+class FrictionZone(Strict):
+    """A rectangle of the road with its own friction coefficient (later zones win)."""
+
+    mu: Annotated[float, Field(gt=0.0)]
+    """friction coefficient inside the zone [-]"""
+    x_min: Length = -_FAR
+    x_max: Length = _FAR
+    y_min: Length = -_FAR
+    """right edge [m]"""
+    y_max: Length = _FAR
+    """left edge [m]"""
+
+
+class RoadSpec(Strict):
+    """The road under the vehicle: base friction, obstacles and friction zones."""
+
+    mu: Annotated[float, Field(gt=0.0)] = 1.0
+    """friction coefficient of the road outside the zones [-]"""
+    obstacles: list[ObstacleSpec] = []
+    friction: list[FrictionZone] = []
+
+    @model_validator(mode="after")
+    def _no_overlap(self):
+        # a disc rolls along one polyline per lateral position: obstacles whose bands meet
+        # must follow each other along x
+        for i, a in enumerate(self.obstacles):
+            for j, b in enumerate(self.obstacles[i + 1:], start=i + 1):
+                bands_meet = a.y_min <= b.y_max and b.y_min <= a.y_max
+                first, second = (a, b) if a.x <= b.x else (b, a)
+                if bands_meet and second.x < first.x_end:
+                    raise ValueError(f"obstacles {i} and {j} overlap along x in the same "
+                                     "lateral band")
+        return self
+
+    def build(self) -> LaidOutRoad:
+        """The road surface object."""
+        return LaidOutRoad(self)
+
+
+class LaidOutRoad:
+    """A RoadSpec as a road surface (road.surface.Road) and as ground polylines."""
+
+    def __init__(self, spec: RoadSpec):
+        self.spec = spec
+        self.mu0 = spec.mu  # friction of the tyre measurement's reference (TMeasy scaling)
+
+    def height(self, x, y) -> np.ndarray:
+        """Road height z [m] at (x, y) [m]."""
+        return self._height_and_gradient(x, y)[0]
+
+    def normal(self, x, y) -> np.ndarray:
+        """Unit normal (..., 3) pointing up at (x, y) [m]."""
+        _, slope = self._height_and_gradient(x, y)
+        n = np.zeros((*slope.shape, 3))
+        n[..., 0], n[..., 2] = -slope, 1.0
+        return n / np.linalg.norm(n, axis=-1, keepdims=True)
+
+    def mu(self, x, y) -> np.ndarray:
+        """Friction coefficient [-] at (x, y) [m]."""
+        x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
+        out = np.full(x.shape, self.spec.mu)
+        for zone in self.spec.friction:
+            inside = ((x >= zone.x_min) & (x <= zone.x_max)
+                      & (y >= zone.y_min) & (y <= zone.y_max))
+            out = np.where(inside, zone.mu, out)
+        return out
+
+    def _height_and_gradient(self, x, y) -> tuple[np.ndarray, np.ndarray]:
+        x, y = np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float))
+        z = np.zeros(x.shape)
+        slope = np.zeros(x.shape)
+        for obstacle in self.spec.obstacles:
+            inside = (y >= obstacle.y_min) & (y <= obstacle.y_max)
+            dz, ds = obstacle.height_and_slope(x)
+            z = z + np.where(inside, dz, 0.0)
+            slope = slope + np.where(inside, ds, 0.0)
+        return z, slope
+
+    def profile_under(self, y: float) -> GroundProfile:
+        """The ground polyline along x at lateral position y [m] (for disc contact)."""
+        mine = sorted((o for o in self.spec.obstacles if o.covers(y)), key=lambda o: o.x)
+        if not mine:
+            return profile.flat(0.0)
+        points, base = [], 0.0
+        for obstacle in mine:  # consecutive along x (validated): stack them end to end
+            pts = obstacle.polyline().points[1:-1] + [0.0, base]
+            points.append(pts)
+            base = float(pts[-1, 1])
+        return GroundProfile(np.vstack(points))
