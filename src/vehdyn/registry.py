@@ -1,0 +1,91 @@
+"""Plug-ins by name: vehicle kinds, suspension templates and tyre models.
+
+vehdyn's own are listed here; an installed package adds its own through Python entry points in
+the groups ``vehdyn.vehicle_kinds``, ``vehdyn.templates`` and ``vehdyn.tires`` (the entry point's
+name is the tag used in model files, its object the plug-in); a script or a test calls
+:func:`register`. Objects are imported when first asked for.
+
+    [project.entry-points."vehdyn.templates"]
+    trailing_twist_beam = "my_package.twist_beam:TwistBeam"
+"""
+
+from __future__ import annotations
+
+import importlib
+from importlib.metadata import entry_points
+from typing import Any, Literal
+
+from .errors import InputError, did_you_mean
+
+Group = Literal["vehicle_kinds", "templates", "tires"]
+
+ENTRY_POINT_GROUPS: dict[Group, str] = {
+    "vehicle_kinds": "vehdyn.vehicle_kinds",
+    "templates": "vehdyn.templates",
+    "tires": "vehdyn.tires",
+}
+
+BUILTIN: dict[Group, dict[str, str]] = {
+    "vehicle_kinds": {
+        "car": "vehdyn.vehicles.car.kind:CarKind",
+        "tracked": "vehdyn.vehicles.tracked.kind:TrackedKind",
+    },
+    "templates": {
+        "macpherson": "vehdyn.components.suspension.macpherson:MacPherson",
+        "semi_trailing_arm": "vehdyn.components.suspension.semi_trailing_arm:SemiTrailingArm",
+        "double_wishbone": "vehdyn.components.suspension.double_wishbone:DoubleWishbone",
+        "solid_axle": "vehdyn.components.suspension.solid_axle:SolidAxle",
+    },
+    "tires": {"tmeasy": "vehdyn.tire.model:TMeasy"},
+}
+"""vehdyn's own plug-ins: tag -> 'module:object'"""
+
+_REGISTERED: dict[Group, dict[str, Any]] = {group: {} for group in ENTRY_POINT_GROUPS}
+_LOADED: dict[Group, dict[str, Any]] = {group: {} for group in ENTRY_POINT_GROUPS}
+
+_WHAT = {"vehicle_kinds": "vehicle kind", "templates": "template", "tires": "tyre model"}
+
+
+def register(group: Group, name: str, plugin: Any) -> None:
+    """Make `plugin` available under `name` in `group` (replaces a plug-in of that name)."""
+    _REGISTERED[group][name] = plugin
+    _LOADED[group].pop(name, None)
+
+
+def unregister(group: Group, name: str) -> None:
+    """Forget a plug-in registered with :func:`register` (tests clean up with it)."""
+    _REGISTERED[group].pop(name, None)
+    _LOADED[group].pop(name, None)
+
+
+def names(group: Group) -> list[str]:
+    """Tags known in a group: registered, from entry points, and built in."""
+    return sorted({*_REGISTERED[group], *_entry_points(group), *BUILTIN[group]})
+
+
+def get(group: Group, name: str, source: str | None = None, key: str | None = None) -> Any:
+    """The plug-in of a tag.
+
+    Raises:
+        InputError: an unknown tag (naming `source` and `key`, with the known tags)
+    """
+    if name in _REGISTERED[group]:
+        return _REGISTERED[group][name]
+    if name not in _LOADED[group]:
+        target = _entry_points(group).get(name) or BUILTIN[group].get(name)
+        if target is None:
+            known = names(group)
+            hint = did_you_mean(name, known)
+            raise InputError(f"unknown {_WHAT[group]} {name!r}{hint} (known: "
+                             f"{', '.join(known)})", source=source, key=key)
+        _LOADED[group][name] = _load(target)
+    return _LOADED[group][name]
+
+
+def _entry_points(group: Group) -> dict[str, str]:
+    return {ep.name: ep.value for ep in entry_points(group=ENTRY_POINT_GROUPS[group])}
+
+
+def _load(target: str) -> Any:
+    module, _, attribute = target.partition(":")
+    return getattr(importlib.import_module(module), attribute)
