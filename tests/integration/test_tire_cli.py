@@ -38,6 +38,22 @@ def test_eval_text_output():
     assert res.exit_code == 0 and "Fx =" in res.stdout and "Mz =" in res.stdout
 
 
+def test_negative_load_is_an_error_naming_fz():
+    res = runner.invoke(app, ["tire", "eval", "passenger_225_40_R18", "--fz", "-100"])
+    assert res.exit_code == 2, res.output
+    assert res.stderr.strip().startswith("error: <command line>: --fz:")
+    assert res.stdout == ""
+
+
+def test_zero_load_is_a_lifted_tyre_with_zero_forces():
+    res = runner.invoke(app, ["tire", "eval", "passenger_225_40_R18", "--fz", "0",
+                              "--slip-angle-deg", "5", "--long-slip", "0.1", "--json"])
+    assert res.exit_code == 0, res.output
+    out = json.loads(res.stdout)
+    assert out["fz"] == 0.0
+    assert out["fx"] == out["fy"] == out["mz"] == out["my"] == 0.0
+
+
 def test_curves_png(tmp_path):
     out = tmp_path / "c.png"
     res = runner.invoke(app, ["tire", "curves", "passenger_225_40_R18", "--out", str(out)])
@@ -48,6 +64,9 @@ def test_curves_png(tmp_path):
 @pytest.mark.parametrize("args", [
     ["tire", "eval", "nosuch", "--fz", "3000"],
     ["tire", "eval", "passenger_225_40_R18", "--fz", "3 m"],
+    ["tire", "eval", "passenger_225_40_R18", "--fz", "-100"],
+    ["tire", "eval", "passenger_225_40_R18", "--fz", "-0.1 kN"],
+    ["tire", "eval", "passenger_225_40_R18", "--fz", "nan"],
     ["tire", "eval", "passenger_225_40_R18", "--fz", "3000", "--mu", "-1"],
     ["tire", "eval", "passenger_225_40_R18", "--fz", "3000", "--combination", "odd"],
     ["tire", "curves", "passenger_225_40_R18", "--out", "x.jpg"],

@@ -40,10 +40,7 @@ def evaluate(tire: Annotated[str, typer.Argument(help="built-in tyre name or TOM
     with _user_errors():
         _check(combination)
         params = load_tire(tire)
-        try:
-            load = to_si(_number_or_text(fz), "force")
-        except ValueError as exc:
-            raise InputError(str(exc), source="<command line>", key="--fz") from None
+        load = _vertical_load(fz, to_si)
         if mu is not None and not mu > 0.0:
             raise InputError("expected a positive friction coefficient", "<command line>", "--mu")
         f = flat_road_forces(params, load, long_slip, np.radians(slip_angle_deg), mu,
@@ -62,6 +59,19 @@ def evaluate(tire: Annotated[str, typer.Argument(help="built-in tyre name or TOM
                f"{slip_angle_deg:g} deg, generalised s = {out['generalized_slip']:.5f})")
     typer.echo(f"Fx = {out['fx']:.1f} N   Fy = {out['fy']:.1f} N   Mz = {out['mz']:.2f} N*m   "
                f"(rolling resistance torque {out['my']:.2f} N*m)")
+
+
+def _vertical_load(text: str, to_si) -> float:
+    """The --fz value in N: zero is valid (a lifted tyre: no forces), a tyre cannot pull on
+    the road, so a negative load is an input error."""
+    try:
+        load = to_si(_number_or_text(text), "force")
+    except ValueError as exc:
+        raise InputError(str(exc), source="<command line>", key="--fz") from None
+    if not load >= 0.0:  # also catches nan
+        raise InputError(f"expected a vertical load >= 0 N (a tyre presses on the road), got "
+                         f"{text!r}", source="<command line>", key="--fz")
+    return float(load)
 
 
 def _number_or_text(text: str):
