@@ -182,6 +182,8 @@ class CarSimulation:
         mbs.systemData.SetODE2Coordinates_t(v0)
         self.loads.apply(mbs, s.solver.step, q0, v0)  # loads of the first step
         error, wall = solve_dynamic(mbs, s.solver)
+        if error is None:
+            self._record_final(rec)
         result = self._result(rec.trimmed(), wall, error is None)
         if error is not None:
             t_fail = float(rec.time[-1]) if rec.count else 0.0
@@ -189,14 +191,26 @@ class CarSimulation:
                                   "wheel lifting off", t_fail, result)
         return result
 
+    def _record_final(self, rec: Recorder) -> None:
+        """Record the state at the end of the run (the pre-step function records a step's
+        start only): the loads are evaluated as the next pre-step call would."""
+        mbs = self.mbs
+        t_end = float(mbs.systemData.GetTime())
+        if rec.count and (t_end <= rec.time[rec.count - 1] + 1e-9 or rec.count == rec.time.size):
+            return
+        q = mbs.systemData.GetODE2Coordinates()
+        v = mbs.systemData.GetODE2Coordinates_t()
+        self.loads.apply(mbs, t_end + self.scenario.solver.step, q, v)
+        self.loads.record(mbs, t_end, q, v)
+
     def _result(self, rec: Recorder, wall: float, complete: bool) -> Result:
         ds = car_channels(self.mbs, self.car, rec, self.scenario.driver.steering_mode)
         ds.attrs.update(scenario=self.scenario.name, model=self.params.name)
         self._course_attrs(ds)
         sim_time = float(rec.time[-1]) if rec.count else 0.0
         stats = run_stats(self.mbs, sim_time, wall, self.scenario.solver.step)
-        kpis, units = manoeuvre_kpis(ds, self.scenario, self.params)
-        return Result(ds, kpis, units, stats, plot_car, complete)
+        kpis, units, notes = manoeuvre_kpis(ds, self.scenario, self.params)
+        return Result(ds, kpis, units, stats, plot_car, complete, notes)
 
     def _course_attrs(self, ds) -> None:
         """Cone positions of an ISO course, global [m], as attributes (for plots)."""

@@ -22,6 +22,8 @@ class Result:
             iterations per step, Jacobian updates per step, ...)
         plotter: function(result, path) writing the scenario's standard figure
         complete: False when the run stopped early (partial result)
+        notes: one line for each KPI group that could not be computed (its KPIs are NaN)
+            and why, and other facts about the run a reader of the KPIs must know
     """
 
     data: xr.Dataset
@@ -30,6 +32,7 @@ class Result:
     stats: dict[str, float] = field(default_factory=dict)
     plotter: Callable[[Result, Path], None] | None = None
     complete: bool = True
+    notes: list[str] = field(default_factory=list)
 
     def __getitem__(self, channel: str) -> xr.DataArray:
         return self.data[channel]
@@ -45,6 +48,8 @@ class Result:
         ds.attrs.update({f"kpi.{k}": float(v) for k, v in self.kpis.items()})
         ds.attrs.update({f"stat.{k}": float(v) for k, v in self.stats.items()})
         ds.attrs["complete"] = int(self.complete)
+        if self.notes:
+            ds.attrs["notes"] = "\n".join(self.notes)
         ds.to_netcdf(path, engine="h5netcdf")
 
     def to_csv(self, path: str | Path) -> None:
@@ -82,7 +87,7 @@ class Result:
         self.plotter(self, Path(path))
 
     def summary(self) -> dict:
-        """Stats and KPIs as a plain dict (for JSON)."""
+        """Stats, KPIs and notes as a plain dict (for JSON)."""
         return {"complete": self.complete, **{k: float(v) for k, v in self.stats.items()},
                 "kpis": {k: float(v) for k, v in self.kpis.items()},
-                "kpi_units": dict(self.kpi_units)}
+                "kpi_units": dict(self.kpi_units), "notes": list(self.notes)}

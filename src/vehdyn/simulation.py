@@ -166,7 +166,7 @@ class Simulation:
     def _result(self, rec: Recorder, wall: float, complete: bool) -> Result:
         ds = tracked_channels(self.mbs, self.vehicle, rec, self.scenario.points)
         ds.attrs.update(scenario=self.scenario.name, model=self.model.name)
-        kpis = tracked_kpis(ds)
+        kpis, notes = tracked_kpis(ds)
         sim_time = float(rec.time[-1]) if rec.count else 0.0
         stats = run_stats(self.mbs, sim_time, wall, self.scenario.solver.step)
-        return Result(ds, kpis, KPI_UNITS, stats, plot_tracked, complete)
+        return Result(ds, kpis, KPI_UNITS, stats, plot_tracked, complete, notes)

@@ -75,3 +75,29 @@ def test_unknown_tyre_names_the_model_key():
                               "model.rear_wheels.tire=nosuch"])
     assert res.exit_code == 2
     assert "rear_wheels.tire" in res.output and len(res.output.strip().splitlines()) == 1
+
+
+def test_a_run_ending_before_the_steering_step_keeps_its_result(tmp_path):
+    out = tmp_path / "short.nc"
+    res = runner.invoke(app, ["run", "sedan_step_steer_20", "--set", "solver.end_time=1",
+                              "--out", str(out), "--quiet", "--json"])
+    assert res.exit_code == 0, res.output
+    d = _json(res)
+    assert d["complete"] is True
+    assert d["kpis"]["yaw_rate_gain"] != d["kpis"]["yaw_rate_gain"]  # NaN
+    assert d["kpi_units"]["yaw_rate_gain"] == "rad/s/rad"
+    assert d["notes"] == ["ISO 7401 step-response KPIs: the run ends at 1 s, before the "
+                          "steering step at 1.5 s"]
+    assert xr.open_dataset(out).attrs["notes"] == d["notes"][0]
+
+
+def test_a_solver_failure_saves_the_partial_result_with_its_notes(tmp_path):
+    out = tmp_path / "partial.nc"
+    res = runner.invoke(app, ["run", "sedan_steady_circle", "--set", "solver.step=0.1",
+                              "--out", str(out), "--quiet"])
+    assert res.exit_code == 1 and res.exception is None or isinstance(res.exception,
+                                                                       SystemExit)
+    assert res.stderr.splitlines()[-1].startswith("error: solver failed at t = ")
+    ds = xr.open_dataset(out)
+    assert ds.attrs["complete"] == 0
+    assert ds.attrs["notes"].startswith("ISO 4138 understeer-gradient KPIs: the run sweeps")

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pandas as pd
 import xarray as xr
@@ -35,10 +37,12 @@ def yaw_rate_gain(ds: xr.Dataset, window: float = 0.5) -> float:
     return float(np.mean(ds["chassis.yaw_rate"].values[last])) / delta
 
 
-def car_kpis(ds: xr.Dataset) -> pd.Series:
-    """KPIs of a car run (see KPI_UNITS)."""
-    if ds.sizes.get("time", 0) == 0:
-        return pd.Series({k: float("nan") for k in KPI_UNITS}, dtype=float)
+def car_kpis(ds: xr.Dataset) -> tuple[pd.Series, list[str]]:
+    """KPIs of a car run (see KPI_UNITS); NaN and a note for a run of fewer than two
+    samples."""
+    if ds.sizes.get("time", 0) < 2:
+        return (pd.Series(dict.fromkeys(KPI_UNITS, math.nan), dtype=float),
+                ["car KPIs: the run recorded fewer than two samples"])
     x, y = ds["chassis.x"].values, ds["chassis.y"].values
     kpis = {
         "peak_yaw_rate": peak(ds["chassis.yaw_rate"].values),
@@ -53,4 +57,4 @@ def car_kpis(ds: xr.Dataset) -> pd.Series:
         "final_yaw_rate_gain": yaw_rate_gain(ds),
         "peak_lateral_deviation": peak(y - y[0]),
     }
-    return pd.Series(kpis, dtype=float)
+    return pd.Series(kpis, dtype=float), []

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pandas as pd
 import xarray as xr
@@ -16,26 +18,49 @@ KPI_UNITS = {
     "mean_speed": "m/s",
 }
 
+_LABEL = "tracked-vehicle KPIs"
 
-def tracked_kpis(ds: xr.Dataset) -> pd.Series:
+
+def tracked_kpis(ds: xr.Dataset) -> tuple[pd.Series, list[str]]:
     """Peak pitch and roll (from the start value), peak wheel travel (hull frame), peak wheel
-    load, RMS hull vertical acceleration, peak heave, mean speed."""
+    load, RMS hull vertical acceleration, peak heave, mean speed; with the notes on what could
+    not be computed (then NaN, same keys)."""
+    reason = _missing(ds)
+    if reason is None:
+        try:
+            return pd.Series(_figures(ds), dtype=float), []
+        except (ValueError, ZeroDivisionError, IndexError) as exc:
+            reason = str(exc)
+    return (pd.Series(dict.fromkeys(KPI_UNITS, math.nan), dtype=float),
+            [f"{_LABEL}: {reason}"])
+
+
+def _road_wheels(ds: xr.Dataset) -> list[str]:
+    return sorted({k.split(".")[0] for k in ds.data_vars if k.startswith("wheel_")})
+
+
+def _missing(ds: xr.Dataset) -> str | None:
+    """Why the run gives no KPIs, or None."""
     if ds.sizes.get("time", 0) < 2:
-        return pd.Series({k: float("nan") for k in KPI_UNITS}, dtype=float)
-    wheels = sorted({k.split(".")[0] for k in ds.data_vars if k.startswith("wheel_")})
+        return "the run recorded fewer than two samples"
+    if not _road_wheels(ds):
+        return "the result has no road-wheel channels"
+    return None
+
+
+def _figures(ds: xr.Dataset) -> dict[str, float]:
+    wheels = _road_wheels(ds)
     travel = np.max([np.abs(ds[f"{w}.z_rel"].values).max() for w in wheels])
     load = np.max([ds[f"{w}.fz"].values.max() for w in wheels])
-    z = ds["hull.z"].values
-    out = {
+    return {
         "peak_pitch": _peak_from_start(ds["hull.pitch"].values),
         "peak_roll": _peak_from_start(ds["hull.roll"].values),
         "peak_wheel_travel": float(travel),
         "peak_wheel_load": float(load),
         "rms_hull_vertical_acceleration": float(np.sqrt(np.mean(ds["hull.az"].values ** 2))),
-        "peak_hull_heave": _peak_from_start(z),
+        "peak_hull_heave": _peak_from_start(ds["hull.z"].values),
         "mean_speed": float(np.mean(ds["hull.vx"].values)),
     }
-    return pd.Series(out, dtype=float)
 
 
 def _peak_from_start(x: np.ndarray) -> float:
