@@ -33,13 +33,20 @@ def single_track_gain(params, speed, gravity=9.81):
     return speed / (lf + lr + k * speed**2)
 
 
+def road_wheel_yaw_rate_gain(ds, window=0.5):
+    """Yaw rate over the mean front road-wheel angle over the last `window` seconds [1/s]."""
+    last = ds["time"].values >= ds["time"].values[-1] - window
+    steer = 0.5 * (ds["wheel_FL.steer_angle"].values + ds["wheel_FR.steer_angle"].values)
+    return float(np.mean(ds["chassis.yaw_rate"].values[last]) / np.mean(steer[last]))
+
+
 def test_yaw_rate_gain_matches_the_single_track_model():
     sim = open_scenario("sedan_straight_step_steer", [
         f"initial_speed={SPEED}", f"driver.speed_control.speed={SPEED}",
         "driver.steering.amplitude='10 deg'", "driver.steering.start=0.5",
         "solver.end_time=3.0"])
     res = sim.run()
-    gain = res.kpis["final_yaw_rate_gain"]
+    gain = road_wheel_yaw_rate_gain(res.data)
     assert abs(res.data["chassis.ay"].values[-1]) < 1.0  # small lateral acceleration
     assert gain == pytest.approx(single_track_gain(sim.params, SPEED), rel=0.05)
     assert np.isfinite(gain)

@@ -8,12 +8,14 @@ import pandas as pd
 import pytest
 import xarray as xr
 
+from vehdyn.analysis.car_kpis import KPI_UNITS
 from vehdyn.analysis.manoeuvre_kpis import (
     BRAKING_UNITS,
     CIRCLE_UNITS,
     COURSE_UNITS,
     SINE_DWELL_UNITS,
     STEP_STEER_UNITS,
+    STRAIGHT_UNITS,
     manoeuvre_kpis,
 )
 from vehdyn.analysis.tracked_kpis import KPI_UNITS as TRACKED_UNITS
@@ -46,6 +48,36 @@ def channels(t, speed=20.0, ay=None, wheel_angle=None, brake=None, yaw_rate=None
 
 
 T = np.arange(0.0, 1.0, 0.005)
+
+
+@pytest.mark.parametrize("name, groups", [
+    ("sedan_step_steer_20", [STEP_STEER_UNITS]),
+    ("sedan_straight_step_steer", [STEP_STEER_UNITS]),
+    ("sedan_sine_with_dwell", [SINE_DWELL_UNITS]),
+    ("sedan_double_lane_change", [COURSE_UNITS]),
+    ("sedan_steady_circle", [CIRCLE_UNITS]),
+    ("sedan_full_braking", [BRAKING_UNITS]),
+    ("sedan_mu_split_braking", [BRAKING_UNITS]),
+    ("sedan_mu_split_braking_driver", [BRAKING_UNITS]),
+    ("sedan_asymmetric_braking", [BRAKING_UNITS]),
+    ("sedan_crosswind", [STRAIGHT_UNITS]),
+    ("sedan_crosswind_driver", [STRAIGHT_UNITS]),
+    ("sedan_obstacle", [STRAIGHT_UNITS]),
+])
+def test_each_manoeuvre_reports_the_general_kpis_and_its_own_group(name, groups):
+    scen, params = scenario(name)
+    kpis, units, _ = manoeuvre_kpis(channels(T), scen, params)
+    expected = dict(KPI_UNITS)
+    for group in groups:
+        expected.update(group)
+    assert units == expected
+    assert list(kpis.index) == list(expected)
+
+
+def test_one_name_per_meaning_the_yaw_rate_gain_is_iso_7401s():
+    scen, params = scenario("sedan_step_steer_20")
+    _, units, _ = manoeuvre_kpis(channels(T), scen, params)
+    assert "yaw_rate_gain" in units and "final_yaw_rate_gain" not in units
 
 
 def test_a_step_steer_run_ending_before_the_step_gives_nan_and_one_note():

@@ -1,7 +1,7 @@
-"""KPIs chosen by the manoeuvre of a car scenario: the general car KPIs plus braking, ISO 7401
-(step steer), FMVSS 126 (sine with dwell), ISO 3888 (cone course) and ISO 4138 (constant
-radius) figures where the scenario is one of those. Pure functions of the channels and the
-scenario (no Exudyn).
+"""KPIs chosen by the manoeuvre of a car scenario: the general car KPIs of every run plus the
+group of its manoeuvre: straight running (lateral deviation), braking, ISO 7401 (step steer),
+FMVSS 126 (sine with dwell), ISO 3888 (cone course), ISO 4138 (constant radius). Pure
+functions of the channels and the scenario (no Exudyn).
 
 A group that cannot be computed from the run (its event is not in the data, too few points,
 ...) gives NaN for each of its KPIs (same keys and units as always) and one note saying which
@@ -48,6 +48,8 @@ CIRCLE_UNITS = {"understeer_gradient": "rad/(m/s^2)", "understeer_gradient_deg_p
                 "steering_wheel_angle_gradient_deg_per_g": "deg/g"}
 BRAKING_UNITS = {"stopped": "1", "stopping_distance": "m", "stopping_time": "s",
                  "braking_yaw": "rad", "braking_lateral_drift": "m"}
+STRAIGHT_UNITS = {"peak_lateral_deviation": "m", "final_lateral_position": "m",
+                  "final_yaw": "rad"}
 
 _CIRCLE_AY_RANGE = (0.5, 4.0)  # ISO 4138 linear range of |a_y| [m/s^2]
 CIRCLE_MIN_AY_SPAN = 1.0
@@ -252,6 +254,16 @@ def braking_stop_note(ds: xr.Dataset, kpis: dict) -> str | None:
             "stopping distance and time NaN, yaw and drift at the end")
 
 
+# -- straight running ----------------------------------------------------------------------
+def straight_kpis(ds: xr.Dataset) -> dict:
+    """Largest and final lateral deviation of the CG from the initial heading line [m] (left
+    +) and the final yaw angle from the start [rad]."""
+    _, y = course_frame(ds, 0.0)
+    yaw = ds["chassis.yaw"].values
+    return {"peak_lateral_deviation": iso_kpis.peak(y), "final_lateral_position": float(y[-1]),
+            "final_yaw": float(yaw[-1] - yaw[0])}
+
+
 # -- choice by manoeuvre ---------------------------------------------------------------------
 def _group(ds: xr.Dataset, label: str, units: dict[str, str], missing: Callable[[], str | None],
            compute: Callable[[], dict]) -> tuple[dict, list[str]]:
@@ -272,6 +284,14 @@ def _is_braking(driver) -> bool:
     return driver.brake.shape != "constant" or driver.brake.value > 0
 
 
+def _steers_straight(driver) -> bool:
+    """The driver holds the car straight: a straight path, or the wheel held at centre."""
+    if driver.path_following is not None:
+        return driver.path_following.path.kind == "straight"
+    signal = driver.steering if driver.steering_mode == "angle" else driver.steering_torque
+    return signal.shape == "constant" and signal.value == 0.0
+
+
 def _groups(ds: xr.Dataset, scenario, params) -> list[tuple]:
     """(label, units, missing, compute, partial note) of the groups of the manoeuvre."""
     d = scenario.driver
@@ -280,6 +300,9 @@ def _groups(ds: xr.Dataset, scenario, params) -> list[tuple]:
         groups.append(("braking KPIs", BRAKING_UNITS,
                        lambda: braking_missing(ds, d.brake.start), lambda: braking_kpis(ds),
                        lambda k: braking_stop_note(ds, k)))
+    elif _steers_straight(d):
+        groups.append(("straight-running KPIs", STRAIGHT_UNITS, lambda: None,
+                       lambda: straight_kpis(ds), None))
     if d.path_following is None and d.steering_mode == "angle" and d.steering.shape == "step":
         s = d.steering
         groups.append(("ISO 7401 step-response KPIs", STEP_STEER_UNITS,
