@@ -25,14 +25,36 @@ def test_mu_split_without_abs_spins_the_car_beyond_90_degrees_before_standstill(
     k = mu_split.kpis
     # the dry (left) side brakes harder: the car yaws to the left, past 90 deg while moving
     assert k.braking_yaw > math.radians(90.0)
-    speed = np.hypot(mu_split["chassis.vx"], mu_split["chassis.vy"]).values
+    speed = mu_split["chassis.speed"].values
     assert speed[-1] > 3.0
+
+
+def test_the_sideslip_of_a_spinning_car_keeps_counting(mu_split):
+    ds = mu_split.data
+    beta = ds["chassis.sideslip"].values
+    # the angle of the CG velocity to the body x axis: past 90 deg, and no wrap-around jump
+    assert np.nanmax(np.abs(beta)) > math.radians(120.0)
+    assert np.nanmax(np.abs(np.diff(beta))) < 0.1
+    # it is the heading of the velocity over ground less the yaw angle
+    i = int(np.argmax(np.abs(beta)))
+    course = math.atan2(np.gradient(ds["chassis.y"].values)[i],
+                        np.gradient(ds["chassis.x"].values)[i])
+    expected = course - ds["chassis.yaw"].values[i]
+    assert math.remainder(beta[i] - expected, 2 * math.pi) == pytest.approx(0.0, abs=0.02)
+    # speed over ground is |v| in the road plane, larger than the forward speed while sliding
+    v = np.hypot(ds["chassis.vx"], ds["chassis.vy"]).values
+    assert np.allclose(ds["chassis.speed"].values, v, rtol=2e-3, atol=1e-3)
+    assert ds["chassis.speed"].values[i] > abs(ds["chassis.vx"].values[i]) + 1.0
 
 
 def test_uniform_friction_braking_stays_straight_within_1_degree():
     _, res = run("sedan_mu_split_braking", "solver.end_time=3.6", "road.kind=flat")
     assert abs(res.kpis.braking_yaw) < math.radians(1.0)
     assert res.kpis.stopped == 1.0 and res.kpis.stopping_distance > 15.0
+    # a car standing still has no sideslip angle
+    standing = res["chassis.speed"].values < 0.3
+    assert standing[-1] and np.isnan(res["chassis.sideslip"].values[standing]).all()
+    assert np.isfinite(res.kpis.peak_sideslip)
 
 
 def test_asymmetric_brakes_pull_the_car_to_the_stronger_side():

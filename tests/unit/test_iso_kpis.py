@@ -183,3 +183,8 @@ def test_course_kpis_interpolate_entry_speed_and_take_peaks_inside_the_course():
     short = course_kpis(x[x < 30], y[x < 30], yaw[x < 30], speed[x < 30], ay[x < 30],
                         yaw_rate[x < 30], sideslip[x < 30], course, 0.0, 0.0, 0.0)
     assert math.isnan(short.exit_speed) and short.lanes_missed == 1
+
+
+def test_peak_leaves_out_samples_without_a_number():
+    assert peak(np.array([np.nan, -2.0, 1.0, np.nan])) == -2.0
+    assert math.isnan(peak(np.array([np.nan, np.nan])))

@@ -36,7 +36,7 @@ def car_kpis(ds: xr.Dataset) -> tuple[pd.Series, list[str]]:
         "peak_roll": peak(ds["chassis.roll"].values),
         "peak_sideslip": peak(ds["chassis.sideslip"].values),
         "peak_deceleration": float(max(0.0, -np.min(ds["chassis.ax"].values))),
-        "final_speed": float(np.hypot(ds["chassis.vx"].values[-1], ds["chassis.vy"].values[-1])),
+        "final_speed": float(ds["chassis.speed"].values[-1]),
         "distance": float(np.sum(np.hypot(np.diff(x), np.diff(y)))),
     }
     return pd.Series(kpis, dtype=float), []

@@ -23,7 +23,7 @@ def plot_car(result, path: Path) -> None:
     ds = result.data
     t = ds["time"].values
     fig, ax = plt.subplots(4, 2, figsize=(13, 14), constrained_layout=True)
-    ax[0, 0].plot(t, ds["chassis.vx"] * 3.6, label="vx [km/h]")
+    ax[0, 0].plot(t, ds["chassis.speed"] * 3.6, label="speed over ground [km/h]")
     ax[0, 0].plot(t, 100 * ds["steering.throttle"], label="throttle [%]")
     ax[0, 0].plot(t, 100 * ds["steering.brake"], label="brake [%]")
     label_axes(ax[0, 0], "(a) speed and pedals", "t [s]", "")

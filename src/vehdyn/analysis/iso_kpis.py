@@ -27,15 +27,17 @@ _RAD_PER_G_TO_DEG_PER_G = math.degrees(1.0) * STANDARD_GRAVITY
 
 
 def peak(values: np.ndarray) -> float:
-    """Signed value of largest magnitude (nan for an empty signal).
+    """Signed value of largest magnitude, nan samples left out (nan for a signal without a
+    number, e.g. the sideslip of a car standing still).
 
     Args:
         values: signal samples [any unit]
     """
-    values = np.asarray(values, dtype=float)
+    values = np.asarray(values, dtype=float).ravel()
+    values = values[~np.isnan(values)]
     if values.size == 0:
         return float("nan")
-    return float(values.flat[np.argmax(np.abs(values))])
+    return float(values[np.argmax(np.abs(values))])
 
 
 def _first_crossing(t: np.ndarray, v: np.ndarray, level: float, start: int = 0) -> float:

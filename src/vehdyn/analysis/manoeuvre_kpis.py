@@ -57,8 +57,8 @@ CIRCLE_MIN_AY_SPAN = 1.0
 
 
 def _speed(ds: xr.Dataset) -> np.ndarray:
-    """Speed of the CG [m/s]."""
-    return np.hypot(ds["chassis.vx"].values, ds["chassis.vy"].values)
+    """Speed over ground of the CG [m/s]."""
+    return ds["chassis.speed"].values
 
 
 def _end(ds: xr.Dataset) -> float:

@@ -76,6 +76,24 @@ def mount_forces(mbs, car: Car) -> np.ndarray:
     return np.array(vals)
 
 
+SIDESLIP_MIN_SPEED = 0.3
+"""speed over ground below which the car stands and has no sideslip angle [m/s]"""
+
+
+def sideslip(vx: np.ndarray, vy: np.ndarray, speed: np.ndarray) -> np.ndarray:
+    """Angle of the CG velocity to the body x axis over time, atan2(vy, vx) unwrapped so that
+    a spinning car keeps counting (no jump at +-90 or +-180 deg) [rad]; nan where the speed
+    over ground is below SIDESLIP_MIN_SPEED.
+
+    Args:
+        vx, vy: CG velocity in the vehicle frame [m/s]; speed: speed over ground [m/s]
+    """
+    out = np.full(np.shape(vx), np.nan)
+    moving = speed >= SIDESLIP_MIN_SPEED
+    out[moving] = np.unwrap(np.arctan2(vy[moving], vx[moving]))
+    return out
+
+
 def car_channels(mbs, car: Car, rec: Recorder, steering_mode: str = "angle") -> xr.Dataset:
     """All channels of a run as a Dataset over time [s], with units and descriptions; with
     torque input the steering-wheel torque is the driver's command."""
@@ -98,8 +116,11 @@ def car_channels(mbs, car: Car, rec: Recorder, steering_mode: str = "angle") -> 
                                  "body frame")
     ch["chassis.vx"] = (v_body[:, 0], "m/s", "CG velocity, vehicle frame x")
     ch["chassis.vy"] = (v_body[:, 1], "m/s", "CG velocity, vehicle frame y")
-    ch["chassis.sideslip"] = (np.arctan2(v_body[:, 1], np.abs(v_body[:, 0])), "rad",
-                              "sideslip angle at the CG, atan(vy/vx)")
+    speed = np.hypot(rec.v[:, i], rec.v[:, i + 1])
+    ch["chassis.speed"] = (speed, "m/s", "speed over ground of the CG (road plane)")
+    ch["chassis.sideslip"] = (sideslip(v_body[:, 0], v_body[:, 1], speed), "rad",
+                              "sideslip angle at the CG: of its velocity to the body x axis, "
+                              "left +, counting on through turns; nan while the car stands")
     ch["chassis.ax"] = (a_body[:, 0], "m/s^2", "CG acceleration, vehicle frame x")
     ch["chassis.ay"] = (a_body[:, 1], "m/s^2", "CG acceleration, vehicle frame y")
     _steering_channels(ch, mbs, car, rec, pos, r)
