@@ -8,6 +8,8 @@
 
 from __future__ import annotations
 
+import math
+
 import exudyn as exu
 import numpy as np
 
@@ -16,7 +18,13 @@ from .analysis.manoeuvre_kpis import manoeuvre_kpis
 from .car_scenario import CarScenario
 from .core.dae import DaeReport, inspect_dae
 from .core.recorder import Recorder
-from .core.solver import progress_hook, run_stats, solve_dynamic, static_settings
+from .core.solver import (
+    StopMonitor,
+    progress_hook,
+    run_stats,
+    solve_dynamic,
+    static_settings,
+)
 from .driver.spec import DriverRun
 from .errors import SimulationError
 from .results import Result
@@ -30,6 +38,7 @@ from .vehicles.car_params import CarParameters
 from .vehicles.car_single_track import car_single_track
 
 TRIM_TOLERANCE = 1e-4  # spring length off design after trimming [m]
+BRAKE_APPLIED = 0.01  # brake pedal above which the brake counts as applied [-]
 
 
 class CarSimulation:
@@ -46,6 +55,7 @@ class CarSimulation:
         self.car: Car | None = None
         self.static_done = False
         self.preloads: dict[str, float] | None = None
+        self.stop_monitor: StopMonitor | None = None
 
     def build(self) -> Car:
         """Create the Exudyn system and assemble it."""
@@ -176,7 +186,10 @@ class CarSimulation:
         self.loads = CarLoads(mbs, self.car, self.tires, self.new_driver(), s.wind,
                               s.solver.step, rec,
                               progress_hook(self.progress, s.solver.end_time))
-        mbs.SetPreStepUserFunction(self.loads)
+        self.stop_monitor = StopMonitor(s.solver.stop) if s.solver.stop else None
+        mbs.SetPreStepUserFunction(self.loads if self.stop_monitor is None else
+                                   _StopAtStandstill(self.loads, self.stop_monitor,
+                                                     self.car.chassis.node, s.solver.step))
         q0 = mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Initial)
         v0 = mbs.systemData.GetODE2Coordinates_t(configuration=exu.ConfigurationType.Initial)
         mbs.systemData.SetODE2Coordinates_t(v0)
@@ -210,6 +223,8 @@ class CarSimulation:
         sim_time = float(rec.time[-1]) if rec.count else 0.0
         stats = run_stats(self.mbs, sim_time, wall, self.scenario.solver.step)
         kpis, units, notes = manoeuvre_kpis(ds, self.scenario, self.params)
+        if complete and self.stop_monitor is not None:
+            notes.append(self.stop_monitor.note(sim_time, self.scenario.solver.end_time))
         return Result(ds, kpis, units, stats, plot_car, complete, notes)
 
     def _course_attrs(self, ds) -> None:
@@ -222,3 +237,21 @@ class CarSimulation:
         ds.attrs["course_cones_x"] = course.cones[:, 0] + follow.path.course_start + x0
         ds.attrs["course_cones_y"] = course.cones[:, 1] + y0
 
+
+class _StopAtStandstill:
+    """Pre-step function of a run with a stop condition: the car's loads, then False (Exudyn
+    ends the run after this step) once the car has stood still.
+
+    Args:
+        loads: the car's pre-step function; monitor: the stop condition's state
+        chassis_node: node of the car body; step: time step [s]
+    """
+
+    def __init__(self, loads: CarLoads, monitor: StopMonitor, chassis_node: int, step: float):
+        self.loads, self.monitor, self.node, self.step = loads, monitor, chassis_node, step
+
+    def __call__(self, mbs, t: float) -> bool:
+        self.loads(mbs, t)
+        v = mbs.GetNodeOutput(self.node, exu.OutputVariableType.Velocity)  # step start
+        braking = self.loads.inputs.brake > BRAKE_APPLIED
+        return not self.monitor(t - self.step, math.hypot(v[0], v[1]), braking)

@@ -16,7 +16,7 @@ from .analysis.tracked_plots import plot_tracked
 from .core.dae import DaeReport, inspect_dae
 from .core.recorder import Recorder
 from .core.solver import progress_hook, run_stats, solve_dynamic, static_settings
-from .errors import SimulationError
+from .errors import InputError, SimulationError
 from .results import Result
 from .road.disc_contact import DiscGroundContact
 from .road.profile import stacked_segments
@@ -126,6 +126,9 @@ class Simulation:
 
     def run(self) -> Result:
         """Static equilibrium (if the scenario asks for it), then the dynamic run."""
+        if self.scenario.solver.stop is not None:
+            raise InputError("a tracked run keeps its speed: stopping at standstill is for car "
+                             "runs", source=self.scenario.name, key="solver.stop")
         if self.mbs is None:
             self.build()
         if self.scenario.solver.static_equilibrium and not self.static_done:

@@ -57,6 +57,36 @@ def test_uniform_friction_braking_stays_straight_within_1_degree():
     assert np.isfinite(res.kpis.peak_sideslip)
 
 
+def test_braking_on_uniform_friction_runs_to_standstill_as_the_kinematics_say():
+    _, res = run("sedan_mu_split_braking", "road.kind=flat")
+    ds, k = res.data, res.kpis
+    t, speed = ds["time"].values, ds["chassis.speed"].values
+    # the stop condition ends the complete run once the car has stood for 0.5 s
+    assert res.complete and t[-1] < 5.0
+    assert res.notes[-1].startswith(f"the run ends at {t[-1]:.4g} s: the vehicle has stood")
+    assert np.all(speed[t >= t[-1] - 0.5] < 0.1)
+    # stopping distance = v^2 / (2 a) with the mean deceleration measured from a_x
+    i0 = int(np.flatnonzero(ds["steering.brake"].values > 0.01)[0])
+    i1 = i0 + int(np.flatnonzero(speed[i0:] < 0.3)[0])
+    window = slice(i0, i1 + 1)
+    a = -np.trapezoid(ds["chassis.ax"].values[window], t[window]) / (t[i1] - t[i0])
+    assert 8.0 < a < 11.5  # locked tyres sliding on mu = 1
+    assert k.stopping_time == pytest.approx(t[i1] - t[i0])
+    assert k.stopping_distance == pytest.approx((speed[i0]**2 - speed[i1]**2) / (2 * a),
+                                                rel=0.03)
+
+
+def test_mu_split_braking_runs_to_standstill_with_finite_headline_numbers():
+    _, res = run("sedan_mu_split_braking")
+    k = res.kpis
+    assert res.complete and k.stopped == 1.0
+    assert res["chassis.speed"].values[-1] < 0.1
+    assert res["time"].values[-1] < res.stats["simulated_time"] + 1e-9 < 40.0
+    # the car spins more than one turn before it stands
+    assert np.isfinite(k.stopping_distance) and k.braking_yaw > 2 * math.pi
+    assert k.stopping_time > k.stopping_distance / (80 / 3.6)
+
+
 def test_asymmetric_brakes_pull_the_car_to_the_stronger_side():
     _, weak_right = run("sedan_asymmetric_braking", "solver.end_time=2.5")
     _, even = run("sedan_asymmetric_braking", "solver.end_time=2.5",

@@ -15,7 +15,61 @@ import exudyn as exu
 from pydantic import Field
 
 from ..config import Strict
-from ..units import Time
+from ..units import Speed, Time
+
+
+class StopCondition(Strict):
+    """Ends a run before end_time once the vehicle has stood still: its speed over ground has
+    stayed below `speed_below` for `hold`, counted from the first brake application with
+    after = 'brake' (a car run) or from the start with after = 'start'. end_time is then the
+    time limit. The run is complete, not a failure."""
+
+    speed_below: Annotated[Speed, Field(gt=0.0)] = 0.1
+    """speed over ground below which the vehicle stands [m/s]"""
+    after: Literal["brake", "start"] = "brake"
+    """count from the first brake application or from the start"""
+    hold: Annotated[Time, Field(ge=0.0)] = 0.5
+    """how long the vehicle must have stood [s]"""
+
+
+class StopMonitor:
+    """Watches a run for its stop condition, one call per step.
+
+    Args:
+        condition: the stop condition of the scenario
+    """
+
+    def __init__(self, condition: StopCondition):
+        self.condition = condition
+        self.armed = condition.after == "start"
+        self.standing_since: float | None = None
+        self.stopped_at: float | None = None
+
+    def __call__(self, t: float, speed: float, braking: bool) -> bool:
+        """True when the run should end at time t [s] for the speed over ground [m/s] and
+        whether the brake is applied."""
+        c = self.condition
+        self.armed = self.armed or braking
+        if not self.armed or speed >= c.speed_below:
+            self.standing_since = None
+            return False
+        if self.standing_since is None:
+            self.standing_since = t
+        if t - self.standing_since >= c.hold - 1e-12:
+            self.stopped_at = t if self.stopped_at is None else self.stopped_at
+            return True
+        return False
+
+    def note(self, t_end: float, end_time: float) -> str:
+        """One line saying why the run ended at t_end [s]: at standstill, or at its time limit
+        end_time [s]."""
+        c = self.condition
+        since = "the brake application" if c.after == "brake" else "the start"
+        if self.stopped_at is not None:
+            return (f"the run ends at {t_end:.4g} s: the vehicle has stood still "
+                    f"(below {c.speed_below:g} m/s for {c.hold:g} s after {since})")
+        return (f"the run ends at its time limit end_time = {end_time:g} s before the vehicle "
+                f"stood still (below {c.speed_below:g} m/s after {since})")
 
 
 class SolverParameters(Strict):
@@ -34,6 +88,8 @@ class SolverParameters(Strict):
     """solve for static equilibrium before the dynamic run"""
     output_period: Annotated[Time, Field(gt=0.0)] = 0.01
     """spacing of the recorded channels [s]"""
+    stop: StopCondition | None = None
+    """end the run once the vehicle has stood still; end_time is then the time limit"""
 
 
 def dynamic_settings(p: SolverParameters) -> exu.SimulationSettings:
