@@ -16,6 +16,8 @@ import numpy as np
 from .analysis.car_plots import plot_car
 from .analysis.manoeuvre_kpis import manoeuvre_kpis
 from .car_scenario import CarScenario
+from .components.aero import aero_loads
+from .components.driveline import engine_speed, engine_target_torque
 from .core.dae import DaeReport, inspect_dae
 from .core.recorder import Recorder
 from .core.solver import (
@@ -30,7 +32,7 @@ from .errors import SimulationError
 from .results import Result
 from .tire.exudyn_tires import TireSet
 from .tire.params import load_tire
-from .vehicles.car import CORNERS, Car, build_car
+from .vehicles.car import CORNERS, Car, build_car, corner_load_split
 from .vehicles.car_channels import _mount_items, car_channels
 from .vehicles.car_info import car_info
 from .vehicles.car_loads import CarLoads
@@ -66,6 +68,7 @@ class CarSimulation:
         tires = [load_tire(w.tire) for w in (p.front_wheels, p.front_wheels, p.rear_wheels,
                                              p.rear_wheels)]
         self.road = s.road.build()
+        self.tire_params = tires
         self.tires = TireSet(mbs, self.car.ground, self.car.wheels, (0.0, 1.0, 0.0), tires,
                              self.road)
         mbs.Assemble()
@@ -190,6 +193,7 @@ class CarSimulation:
         mbs.SetPreStepUserFunction(self.loads if self.stop_monitor is None else
                                    _StopAtStandstill(self.loads, self.stop_monitor,
                                                      self.car.chassis.node, s.solver.step))
+        self._start_in_steady_drive(self.loads.driver)
         q0 = mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Initial)
         v0 = mbs.systemData.GetODE2Coordinates_t(configuration=exu.ConfigurationType.Initial)
         mbs.systemData.SetODE2Coordinates_t(v0)
@@ -203,6 +207,25 @@ class CarSimulation:
             raise SimulationError(f"{error}; likely cause: step too large for the tyre or a "
                                   "wheel lifting off", t_fail, result)
         return result
+
+    def _start_in_steady_drive(self, driver: DriverRun) -> None:
+        """Start the speed controller and the engine torque state in the steady state that
+        holds the initial speed on a level road (see steady_drive), so that the car does not
+        sag before the manoeuvre while the controller winds up from zero throttle."""
+        s, mbs = self.scenario, self.mbs
+        if s.initial_speed <= 0.0 or not driver.controls_speed_at_start:
+            return
+        drive = steady_drive(self.params, self.tire_params, s.initial_speed,
+                             s.wind.velocity(0.0), s.gravity)
+        if drive is None:
+            return
+        engine_torque, throttle = drive
+        driver.start_speed_controller_at(throttle)
+        i = int(mbs.GetNodeODE1Index(self.car.engine_node))
+        for config in (exu.ConfigurationType.Initial, exu.ConfigurationType.Current):
+            x = mbs.systemData.GetODE1Coordinates(configuration=config)
+            x[i] = engine_torque
+            mbs.systemData.SetODE1Coordinates(x, configuration=config)
 
     def _record_final(self, rec: Recorder) -> None:
         """Record the state at the end of the run (the pre-step function records a step's
@@ -236,6 +259,50 @@ class CarSimulation:
         x0, y0 = float(ds["chassis.x"][0]), float(ds["chassis.y"][0])
         ds.attrs["course_cones_x"] = course.cones[:, 0] + follow.path.course_start + x0
         ds.attrs["course_cones_y"] = course.cones[:, 1] + y0
+
+
+def level_road_resistance(params: CarParameters, tires: list, speed: float, wind_xy,
+                          gravity: float) -> tuple[float, np.ndarray, np.ndarray]:
+    """Steady straight driving on a level road at `speed` [m/s]: the drive force the tyres
+    must give, aerodynamic drag plus rolling resistance fR Fz of each tyre [N], and each
+    tyre's loaded and dynamic radius FL FR RL RR [m] (static loads less the aerodynamic lift,
+    loaded radius r0 - Fz / cz, dynamic radius (2 r0 + rS) / 3).
+
+    Args:
+        params: the car; tires: tyre parameters FL FR RL RR; wind_xy: global wind [m/s]
+        gravity: [m/s^2]
+    """
+    aero = aero_loads(params.aero, speed, 0.0, 0.0, wind_xy)
+    lift = np.array([aero.fz_front, aero.fz_front, aero.fz_rear, aero.fz_rear]) / 2.0
+    fz = corner_load_split(params, gravity) - lift
+    rolling = sum(t.rolling_resistance * f for t, f in zip(tires, fz, strict=True))
+    r0 = np.array([t.unloaded_radius for t in tires])
+    loaded = r0 - fz / np.array([t.vertical_stiffness for t in tires])
+    return -aero.fx + rolling, loaded, (2.0 * r0 + loaded) / 3.0
+
+
+def steady_drive(params: CarParameters, tires: list, speed: float, wind_xy,
+                 gravity: float) -> tuple[float, float] | None:
+    """Engine torque [N*m] and throttle [-] that hold `speed` [m/s] on a level road, from the
+    drive force of level_road_resistance through the driveline: the wheel torques (split
+    by the differentials) over the loaded radii give the force (each tyre's contact force acts
+    at its loaded radius, and its rolling-resistance torque fR Fz rS is carried in the force),
+    the engine torque is their sum over ratio and efficiency, and the throttle the one whose
+    steady engine torque that is at the engine speed of wheels rolling at the dynamic radius.
+    None when the engine cannot hold the speed (above its cut-off speed).
+    """
+    d = params.driveline
+    force, loaded, dynamic = level_road_resistance(params, tires, speed, wind_xy, gravity)
+    share = np.array([d.axle_share, d.axle_share, 1.0 - d.axle_share, 1.0 - d.axle_share]) / 2
+    wheel_torque = force / float(np.sum(share / loaded))
+    engine_torque = wheel_torque / (d.total_ratio * (d.efficiency if wheel_torque > 0 else 1.0))
+    omega = engine_speed(d, tuple(speed / dynamic))
+    e = d.engine
+    if omega > e.max_speed:
+        return None
+    full = e.full_load_torque(max(omega, e.idle_speed))
+    throttle = min(1.0, max(0.0, (engine_torque + e.drag_torque) / (full + e.drag_torque)))
+    return engine_target_torque(e, throttle, omega), throttle
 
 
 class _StopAtStandstill:

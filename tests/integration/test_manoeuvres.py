@@ -114,6 +114,16 @@ def test_the_driver_holds_the_lane_in_the_crosswind():
     assert abs(held.kpis.final_lateral_position) < 0.2 * abs(fixed.kpis.final_lateral_position)
 
 
+@pytest.mark.parametrize("name, speed", [("sedan_step_steer_20", 20.0),
+                                         ("sedan_obstacle", 40 / 3.6)])
+def test_the_speed_controller_starts_in_its_steady_state_without_a_sag(name, speed):
+    _, res = run(name, "solver.end_time=1")
+    v = res["chassis.speed"].values
+    # before: zero throttle at the start, the speed sagged by 1.0 % (20 m/s) and 1.6 %
+    assert np.max(np.abs(v / speed - 1.0)) < 1e-3
+    assert res["steering.throttle"].values[0] > 0.05
+
+
 def coast_down(t, v0, a0, k):
     """Speed under a constant deceleration a0 plus k v^2 [m/s] (closed form)."""
     w = math.sqrt(a0 * k)

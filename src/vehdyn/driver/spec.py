@@ -59,6 +59,19 @@ class DriverRun:
                         if spec.path_following else None)
         self.distance = 0.0
 
+    @property
+    def controls_speed_at_start(self) -> bool:
+        """True when the speed controller, not a pedal signal, works the pedals at t = 0."""
+        s = self.spec
+        return (self._speed is not None and s.brake(0.0) <= 0.01
+                and s.speed_control.release_distance != 0.0)
+
+    def start_speed_controller_at(self, throttle: float) -> None:
+        """Start the speed controller in the steady state of `throttle` [-] (no-op without
+        one)."""
+        if self._speed is not None:
+            self._speed.start_at(throttle)
+
     def __call__(self, state: VehicleState, dt: float) -> DriverInputs:
         s, t = self.spec, state.time
         if self.lateral is not None:

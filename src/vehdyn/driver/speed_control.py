@@ -40,6 +40,12 @@ class PISpeedController:
         self.spec = spec
         self.integral = 0.0
 
+    def start_at(self, throttle: float) -> None:
+        """Start in the steady state whose output is `throttle` [-] at zero speed error (the
+        integral that holds it); nothing to set without an integral term."""
+        if self.spec.integral_gain > 0.0:
+            self.integral = throttle / self.spec.integral_gain
+
     def __call__(self, t: float, speed: float, dt: float) -> tuple[float, float]:
         """(throttle, brake) [-] at time t [s] for the vehicle speed [m/s] over a step dt [s]."""
         s = self.spec
