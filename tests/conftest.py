@@ -16,6 +16,17 @@ if os.environ.get("CI"):
     settings.load_profile("ci")
 
 
+@pytest.fixture(scope="session", autouse=True)
+def _session_cache(tmp_path_factory):
+    """Lines planned through cones are cached for this session, not in the user's cache."""
+    if os.environ.get("VEHDYN_CACHE_DIR"):
+        yield
+        return
+    os.environ["VEHDYN_CACHE_DIR"] = str(tmp_path_factory.mktemp("vehdyn_cache"))
+    yield
+    del os.environ["VEHDYN_CACHE_DIR"]
+
+
 @pytest.fixture(scope="session")
 def obstacle_run():
     """The shipped PT-91 obstacle crossing (20 s at the shipped 5 ms step)."""

@@ -9,6 +9,7 @@
 from __future__ import annotations
 
 import math
+import time
 
 import exudyn as exu
 import numpy as np
@@ -48,11 +49,16 @@ class CarSimulation:
 
     Args:
         scenario: validated car scenario; params: validated car parameters
-        progress: callable(fraction) or None
+        progress: callable(fraction) of the simulated time, or None
+        planning_progress: callable(fraction) while the driver plans its line through
+            cones before the run (only when the line is not cached), or None
     """
 
-    def __init__(self, scenario: CarScenario, params: CarParameters, progress=None):
+    def __init__(self, scenario: CarScenario, params: CarParameters, progress=None,
+                 planning_progress=None):
         self.scenario, self.params, self.progress = scenario, params, progress
+        self.planning_progress = planning_progress
+        self.planning_time: float | None = None
         self.mbs = None
         self.car: Car | None = None
         self.static_done = False
@@ -193,6 +199,7 @@ class CarSimulation:
         mbs.SetPreStepUserFunction(self.loads if self.stop_monitor is None else
                                    _StopAtStandstill(self.loads, self.stop_monitor,
                                                      self.car.chassis.node, s.solver.step))
+        self._prepare_driver(self.loads.driver)
         self._start_in_steady_drive(self.loads.driver)
         q0 = mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Initial)
         v0 = mbs.systemData.GetODE2Coordinates_t(configuration=exu.ConfigurationType.Initial)
@@ -207,6 +214,16 @@ class CarSimulation:
             raise SimulationError(f"{error}; likely cause: step too large for the tyre or a "
                                   "wheel lifting off", t_fail, result)
         return result
+
+    def _prepare_driver(self, driver: DriverRun) -> None:
+        """Let the driver plan its line before the run, timed (planning_time [s], None when
+        it plans nothing) and reported to planning_progress."""
+        self.planning_time = None
+        if not driver.plans_line:
+            return
+        t0 = time.perf_counter()
+        driver.prepare(self.planning_progress)
+        self.planning_time = time.perf_counter() - t0
 
     def _start_in_steady_drive(self, driver: DriverRun) -> None:
         """Start the speed controller and the engine torque state in the steady state that
@@ -245,6 +262,8 @@ class CarSimulation:
         self._course_attrs(ds)
         sim_time = float(rec.time[-1]) if rec.count else 0.0
         stats = run_stats(self.mbs, sim_time, wall, self.scenario.solver.step)
+        if self.planning_time is not None:  # before the run, not in wall_time
+            stats["planning_time"] = self.planning_time
         kpis, units, notes = manoeuvre_kpis(ds, self.scenario, self.params)
         if complete and self.stop_monitor is not None:
             notes.append(self.stop_monitor.note(sim_time, self.scenario.solver.end_time))

@@ -190,6 +190,27 @@ def test_the_closed_loop_driver_gets_through_iso_3888_2_without_touching_a_cone(
     assert abs(k.course_peak_lateral_acceleration) > 5.0
 
 
+def test_line_planning_is_timed_reported_and_cached_outside_the_wall_time(tmp_path,
+                                                                         monkeypatch):
+    from vehdyn.driver import course_line
+
+    monkeypatch.setenv("VEHDYN_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(course_line, "_PLANS", {})
+    fractions = []
+    sim = open_scenario("sedan_double_lane_change", ["solver.end_time=0.02"])
+    sim.planning_progress = fractions.append
+    cold = sim.run().stats
+    assert cold["planning_time"] > 1.0 and cold["wall_time"] < 0.5 * cold["planning_time"]
+    assert len(fractions) > 10 and fractions == sorted(fractions) and fractions[-1] == 1.0
+    monkeypatch.setattr(course_line, "_PLANS", {})  # what a new process starts with
+    fractions.clear()
+    sim = open_scenario("sedan_double_lane_change", ["solver.end_time=0.02"])
+    sim.planning_progress = fractions.append
+    warm = sim.run().stats
+    assert warm["planning_time"] < 0.05 * cold["planning_time"] and fractions == []
+    assert "planning_time" not in run("sedan_step_steer_20", "solver.end_time=0.02")[1].stats
+
+
 def test_sine_with_dwell_the_car_without_esc_recovers_as_fmvss_126_asks():
     k = run("sedan_sine_with_dwell")[1].kpis
     assert abs(k.yaw_rate_ratio_1s) < 0.35 and abs(k.yaw_rate_ratio_1_75s) < 0.20

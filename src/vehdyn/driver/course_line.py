@@ -12,7 +12,12 @@ evolution: the clearance constraints make the problem non-convex.
 
 from __future__ import annotations
 
+import hashlib
+import json
+import math
+import os
 from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
 from scipy.optimize import differential_evolution
@@ -74,42 +79,121 @@ class _Problem:
         return float(curvature.max() + 10.0 * (short.max() + outside.max() + overlap))
 
 
-_PLANS: dict[tuple, tuple] = {}  # planning takes seconds: once per course and car
+_SETTINGS = {"seed": 3, "maxiter": 300, "tol": 1e-8, "polish": True}
+"""differential evolution's settings (part of the cache key)"""
+PLANNER_VERSION = 1
+"""bump when the cost or the line's form changes: older cached lines are then not used"""
+CACHE_ENV = "VEHDYN_CACHE_DIR"
+"""environment variable naming the folder of cached lines (default: the user cache)"""
+
+_PLANS: dict[str, tuple] = {}  # planning takes seconds: once per course and car
 
 
-def _plan(course: ConeCourse, footprint: tuple, margin: float) -> tuple:
-    key = (course.name, course.vehicle_width, course.cone_radius, len(course.cones),
-           footprint, margin)
+def _plan(course: ConeCourse, footprint: tuple, margin: float, progress=None) -> tuple:
+    """(parameters, cost) of the line: from memory, the disk cache, or planned (and cached)."""
+    key = plan_key(course, footprint, margin)
     if key not in _PLANS:
-        _PLANS[key] = _solve(course, footprint, margin)
+        plan = _read_cached(key, 3 * len(course.lanes) - 1)
+        if plan is None:
+            plan = _solve(course, footprint, margin, progress)
+            _write_cached(key, plan)
+        _PLANS[key] = plan
     return _PLANS[key]
 
 
-def _solve(course: ConeCourse, footprint: tuple, margin: float) -> tuple:
+def plan_key(course: ConeCourse, footprint: tuple, margin: float) -> str:
+    """Hash of everything the planned line depends on: the course geometry (lanes, cones),
+    the car's footprint [m], the margin [m], the planner's settings and version."""
+    lanes = [[lane.x_start, lane.x_end, lane.y_right, lane.y_left] for lane in course.lanes]
+    content = {"version": PLANNER_VERSION, "settings": _SETTINGS, "station_spacing": _DX,
+               "lanes": lanes, "cones": np.asarray(course.cones, float).tolist(),
+               "cone_lane": np.asarray(course.cone_lane).tolist(),
+               "cone_radius": course.cone_radius, "length": course.length,
+               "footprint": [float(f) for f in footprint], "margin": float(margin)}
+    text = json.dumps(content, sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()[:32]
+
+
+def cache_folder() -> Path:
+    """Folder of the cached lines: $VEHDYN_CACHE_DIR, else $XDG_CACHE_HOME/vehdyn, else
+    ~/.cache/vehdyn."""
+    if os.environ.get(CACHE_ENV):
+        return Path(os.environ[CACHE_ENV])
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(base) / "vehdyn"
+
+
+def _cache_file(key: str) -> Path:
+    return cache_folder() / f"course_line_{key}.json"
+
+
+def _read_cached(key: str, n_parameters: int) -> tuple | None:
+    """A cached (parameters, cost), or None when there is none or it is unreadable or does
+    not fit (a corrupt cache is ignored, never an error)."""
+    try:
+        data = json.loads(_cache_file(key).read_text(encoding="utf-8"))
+        params, cost = data["parameters"], float(data["cost"])
+        if data["key"] != key or len(params) != n_parameters:
+            return None
+        values = tuple(float(v) for v in params)
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+    return (values, cost) if all(map(math.isfinite, values)) else None
+
+
+def _write_cached(key: str, plan: tuple) -> None:
+    """Store a plan; an unwritable cache is skipped silently (the next run plans again)."""
+    path = _cache_file(key)
+    text = json.dumps({"key": key, "planner_version": PLANNER_VERSION,
+                       "parameters": list(plan[0]), "cost": plan[1]})
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(text, encoding="utf-8")
+        os.replace(tmp, path)  # readers never see a half-written file
+    except OSError:
+        return
+
+
+def _solve(course: ConeCourse, footprint: tuple, margin: float, progress=None) -> tuple:
     lanes = course.lanes
     bounds = [(lane.y_right, lane.y_left) for lane in lanes]
     pairs = list(zip(lanes[:-1], lanes[1:], strict=True))
     bounds += [(prev.x_start, nxt.x_end) for prev, nxt in pairs]  # bend starts
     bounds += [(3.0, nxt.x_end - prev.x_start) for prev, nxt in pairs]  # bend lengths
     bounds += [(0.05, 0.5)]  # curvature ramp fraction
-    res = differential_evolution(_Problem(course, footprint, margin), bounds, seed=3,
-                                 maxiter=300, tol=1e-8, polish=True)
-    return tuple(res.x), float(res.fun)
+    generations = [0]
+
+    # scipy passes the OptimizeResult of a generation to a parameter of this name
+    def report(intermediate_result) -> None:
+        generations[0] += 1
+        if progress is not None:
+            progress(min(0.99, generations[0] / _SETTINGS["maxiter"]))
+
+    res = differential_evolution(_Problem(course, footprint, margin), bounds,
+                                 callback=report, **_SETTINGS)
+    if progress is not None:
+        progress(1.0)
+    return tuple(float(v) for v in res.x), float(res.fun)
 
 
 def plan_line(course: ConeCourse, front: float, rear: float, width: float,
-              margin: float = 0.05, lead: float = 30.0, spacing: float = 0.25
-              ) -> tuple[np.ndarray, np.ndarray, float]:
+              margin: float = 0.05, lead: float = 30.0, spacing: float = 0.25,
+              progress=None) -> tuple[np.ndarray, np.ndarray, float]:
     """Driving line through the course: points x, y [m] from `lead` before its start to `lead`
     after its end, and the peak curvature of the line [1/m] (peak lateral acceleration at
-    speed v: v^2 times it).
+    speed v: v^2 times it). Planning takes seconds: a line is kept in memory and cached on
+    disk (cache_folder) per course, footprint, margin and planner.
 
     Args:
         course: the cone course; front, rear: body ahead of and behind the CG [m]
         width: body width [m]; margin: wanted clearance of every cone [m]
         spacing: point spacing [m]
+        progress: callable(fraction in [0, 1]) called while a line is planned (not when it
+            comes from a cache), or None
     """
-    p, cost = _plan(course, (float(front), float(rear), float(width)), float(margin))
+    p, cost = _plan(course, (float(front), float(rear), float(width)), float(margin),
+                    progress)
     holds, starts, lengths, ramp = _split(np.array(p), len(course.lanes))
     x = np.arange(-lead, course.length + lead + spacing, spacing)
     return x, line_y(x, holds, starts, lengths, ramp), cost

@@ -147,8 +147,14 @@ class PathSpec(Strict):
         build = iso3888_2 if self.kind == "iso3888_2" else iso3888_1
         return build(self.vehicle_width or width)
 
-    def build(self, footprint: tuple[float, float, float]) -> ReferencePath:
-        """The polyline for a car whose body reaches (ahead, behind, width) about its CG [m]."""
+    @property
+    def plans_line(self) -> bool:
+        """True when building the path plans a line through cones (seconds, unless cached)."""
+        return self.kind in ("iso3888_2", "iso3888_1") and self.line == "planned"
+
+    def build(self, footprint: tuple[float, float, float], progress=None) -> ReferencePath:
+        """The polyline for a car whose body reaches (ahead, behind, width) about its CG [m];
+        progress(fraction) is called while a line through cones is planned."""
         width = footprint[2]
         if self.kind == "straight":
             return ReferencePath([-10.0, 1e4], [self.offset, self.offset])
@@ -161,7 +167,7 @@ class PathSpec(Strict):
         course = self.course(width)
         if self.line == "planned":
             x, y, _ = plan_line(course, *footprint, margin=self.margin,
-                                lead=self.course_start + 10.0)
+                                lead=self.course_start + 10.0, progress=progress)
         else:
             x, y = course.centreline(lead_in=self.course_start + 10.0, lead_out=100.0)
         x = x + self.course_start

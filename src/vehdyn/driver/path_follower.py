@@ -89,8 +89,14 @@ class PathFollower:
         self.origin = (0.0, 0.0, 0.0)
         self.angle = 0.0
 
+    def prepare(self, progress=None) -> None:
+        """Build the reference path now (planning a line through cones takes seconds),
+        calling progress(fraction) while a line is planned."""
+        if self.path is None:
+            self.path = self.spec.path.build(self.footprint, progress)
+
     def _start(self, state: VehicleState) -> None:
-        self.path = self.spec.path.build(self.footprint)
+        self.prepare()
         self.origin = (state.x, state.y, state.yaw)
         self.angle = state.steering_wheel_angle
         self._queue.extend([self.angle] * self._queue.maxlen)

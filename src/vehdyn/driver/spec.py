@@ -60,6 +60,17 @@ class DriverRun:
         self.distance = 0.0
 
     @property
+    def plans_line(self) -> bool:
+        """True when the driver plans a line through cones before it drives."""
+        return self.lateral is not None and self.spec.path_following.path.plans_line
+
+    def prepare(self, progress=None) -> None:
+        """What the driver does before the run (plans its line), calling progress(fraction)
+        while it plans."""
+        if self.lateral is not None:
+            self.lateral.prepare(progress)
+
+    @property
     def controls_speed_at_start(self) -> bool:
         """True when the speed controller, not a pedal signal, works the pedals at t = 0."""
         s = self.spec
