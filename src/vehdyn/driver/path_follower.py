@@ -86,6 +86,7 @@ class PathFollower:
         self._times = tuple(spec.reaction_delay + spec.preview_time * (k + 1) / n
                             for k in range(n))
         self.path: ReferencePath | None = None
+        self.started = False
         self.origin = (0.0, 0.0, 0.0)
         self.angle = 0.0
 
@@ -96,7 +97,9 @@ class PathFollower:
             self.path = self.spec.path.build(self.footprint, progress)
 
     def _start(self, state: VehicleState) -> None:
+        """The path's frame at the car's start, the delay queue full of its wheel angle."""
         self.prepare()
+        self.started = True
         self.origin = (state.x, state.y, state.yaw)
         self.angle = state.steering_wheel_angle
         self._queue.extend([self.angle] * self._queue.maxlen)
@@ -170,7 +173,7 @@ class PathFollower:
 
     def __call__(self, state: VehicleState, dt: float) -> float:
         """Steering-wheel angle for the step starting at state.time [rad]."""
-        if self.path is None:
+        if not self.started:
             self._start(state)
         sp = self.spec
         self._queue.append(self.target(state))

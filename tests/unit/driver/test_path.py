@@ -38,6 +38,18 @@ def test_pure_pursuit_angle_of_a_car_beside_a_straight_path():
     assert follower.target(state) == pytest.approx(expected, rel=1e-3)
 
 
+def test_a_path_planned_before_the_run_still_starts_at_the_car():
+    spec = PathFollowing(path=PathSpec(kind="straight", offset=0.0), prediction_time=0.0,
+                         reaction_delay=0.0)
+    follower = PathFollower(spec, 2.8, FOOT, 1e-3)
+    follower.prepare()  # as the simulation does before the run
+    start = VehicleState(0.0, -1.4, 2.0, 0.3, 20.0, 0.0, 0.0, 0.05)
+    follower(start, 1e-3)
+    # the course frame is the car's start: origin and heading, the wheel angle it holds
+    assert follower.origin == (-1.4, 2.0, 0.3) and follower.angle == pytest.approx(0.05)
+    assert follower.course_frame(start) == pytest.approx((0.0, 0.0, 0.0))
+
+
 def test_reaction_delay_and_rate_limit():
     spec = PathFollowing(path=PathSpec(kind="straight", offset=1.0), reaction_delay=0.05,
                          max_steering_rate=1.0, prediction_time=0.0)
