@@ -208,6 +208,8 @@ class CarSimulation:
         error, wall = solve_dynamic(mbs, s.solver)
         if error is None:
             self._record_final(rec)
+            if self.progress is not None:  # also when the stop condition ended it early
+                self.progress(1.0)
         result = self._result(rec.trimmed(), wall, error is None)
         if error is not None:
             t_fail = float(rec.time[-1]) if rec.count else 0.0

@@ -58,8 +58,12 @@ def test_uniform_friction_braking_stays_straight_within_1_degree():
 
 
 def test_braking_on_uniform_friction_runs_to_standstill_as_the_kinematics_say():
-    _, res = run("sedan_mu_split_braking", "road.kind=flat")
+    sim = open_scenario("sedan_mu_split_braking", ["road.kind=flat"])
+    fractions = []
+    sim.progress = fractions.append
+    res = sim.run()
     ds, k = res.data, res.kpis
+    assert fractions[-1] == 1.0  # a run ended by its stop condition is done
     t, speed = ds["time"].values, ds["chassis.speed"].values
     # the stop condition ends the complete run once the car has stood for 0.5 s
     assert res.complete and t[-1] < 5.0
