@@ -72,14 +72,16 @@ def run(scenario: Annotated[str, typer.Argument(help="built-in scenario name or 
         writable_output(out, (".nc", ".csv"), "--out")
         writable_output(plot, (".png",), "--plot")
         sim = open_scenario(scenario, set_ or [])
+        planning, close_planning = progress_bar(quiet, "planning the line through the cones")
         progress, close = progress_bar(quiet)
-        sim.progress = progress
+        sim.planning_progress, sim.progress = planning, progress
         try:
             result = sim.run()
         except (SimulationError, KeyboardInterrupt) as exc:
-            close()
             raise _with_partial_saved(exc, out, sim.scenario.name) from None
-        close()
+        finally:
+            close_planning()
+            close()
     problems = _write(result, out, plot, sim.scenario.name)
     _print_summary(result.summary(), as_json, sim.scenario.name)
     if problems:
@@ -145,6 +147,9 @@ def _print_summary(summary: dict, as_json: bool, name: str) -> None:
     typer.echo(f"simulated time       {summary['simulated_time']:.3f} s")
     typer.echo(f"wall time            {summary['wall_time']:.3f} s")
     typer.echo(f"real-time factor     {summary['real_time_factor']:.3f} (wall / simulated)")
+    if "planning_time" in summary:
+        typer.echo(f"line planning        {summary['planning_time']:.3f} s (before the run, "
+                   "not in the wall time; cached per car and course)")
     for key, label in (("newton_iterations_per_step", "Newton iterations"),
                        ("jacobian_updates_per_step", "Jacobian updates")):
         if key in summary:

@@ -16,7 +16,7 @@ from .analysis.tracked_plots import plot_tracked
 from .core.dae import DaeReport, inspect_dae
 from .core.recorder import Recorder
 from .core.solver import INTERRUPTED, progress_hook, run_stats, solve_dynamic, solve_static
-from .errors import SimulationError
+from .errors import InputError, SimulationError
 from .results import Result
 from .road.disc_contact import DiscGroundContact
 from .road.profile import stacked_segments
@@ -120,6 +120,9 @@ class Simulation:
 
     def run(self) -> Result:
         """Static equilibrium (if the scenario asks for it), then the dynamic run."""
+        if self.scenario.solver.stop is not None:
+            raise InputError("a tracked run keeps its speed: stopping at standstill is for car "
+                             "runs", source=self.scenario.name, key="solver.stop")
         if self.mbs is None:
             self.build()
         if self.scenario.solver.static_equilibrium and not self.static_done:
@@ -162,7 +165,7 @@ class Simulation:
     def _result(self, rec: Recorder, wall: float, complete: bool) -> Result:
         ds = tracked_channels(self.mbs, self.vehicle, rec, self.scenario.points)
         ds.attrs.update(scenario=self.scenario.name, model=self.model.name)
-        kpis = tracked_kpis(ds)
+        kpis, notes = tracked_kpis(ds)
         sim_time = float(rec.time[-1]) if rec.count else 0.0
         stats = run_stats(self.mbs, sim_time, wall, self.scenario.solver.step)
-        return Result(ds, kpis, KPI_UNITS, stats, plot_tracked, complete)
+        return Result(ds, kpis, KPI_UNITS, stats, plot_tracked, complete, notes)

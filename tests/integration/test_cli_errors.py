@@ -108,9 +108,9 @@ def test_a_model_level_error_names_the_key_not_the_whole_file():
 def test_misspelled_names_and_keys_get_a_suggestion():
     assert "did you mean 'sedan_step_steer_20'" in one_error_line(
         invoke("run", "sedan_step_steer_200"))
-    line = one_error_line(invoke("run", "pt91_obstacle_right", "--set", "solver.stpe=1ms"))
-    assert line == ("error: <command line>: solver.stpe: unknown key "
-                    "(did you mean 'step'?)")
+    line = one_error_line(invoke("run", "pt91_obstacle_right", "--set", "solver.integratr=x"))
+    assert line == ("error: <command line>: solver.integratr: unknown key "
+                    "(did you mean 'integrator'?)")
 
 
 def test_a_scenario_naming_a_missing_model_names_its_file_and_key(tmp_path):

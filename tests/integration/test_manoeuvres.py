@@ -25,14 +25,70 @@ def test_mu_split_without_abs_spins_the_car_beyond_90_degrees_before_standstill(
     k = mu_split.kpis
     # the dry (left) side brakes harder: the car yaws to the left, past 90 deg while moving
     assert k.braking_yaw > math.radians(90.0)
-    speed = np.hypot(mu_split["chassis.vx"], mu_split["chassis.vy"]).values
+    speed = mu_split["chassis.speed"].values
     assert speed[-1] > 3.0
+
+
+def test_the_sideslip_of_a_spinning_car_keeps_counting(mu_split):
+    ds = mu_split.data
+    beta = ds["chassis.sideslip"].values
+    # the angle of the CG velocity to the body x axis: past 90 deg, and no wrap-around jump
+    assert np.nanmax(np.abs(beta)) > math.radians(120.0)
+    assert np.nanmax(np.abs(np.diff(beta))) < 0.1
+    # it is the heading of the velocity over ground less the yaw angle
+    i = int(np.argmax(np.abs(beta)))
+    course = math.atan2(np.gradient(ds["chassis.y"].values)[i],
+                        np.gradient(ds["chassis.x"].values)[i])
+    expected = course - ds["chassis.yaw"].values[i]
+    assert math.remainder(beta[i] - expected, 2 * math.pi) == pytest.approx(0.0, abs=0.02)
+    # speed over ground is |v| in the road plane, larger than the forward speed while sliding
+    v = np.hypot(ds["chassis.vx"], ds["chassis.vy"]).values
+    assert np.allclose(ds["chassis.speed"].values, v, rtol=2e-3, atol=1e-3)
+    assert ds["chassis.speed"].values[i] > abs(ds["chassis.vx"].values[i]) + 1.0
 
 
 def test_uniform_friction_braking_stays_straight_within_1_degree():
     _, res = run("sedan_mu_split_braking", "solver.end_time=3.6", "road.kind=flat")
     assert abs(res.kpis.braking_yaw) < math.radians(1.0)
     assert res.kpis.stopped == 1.0 and res.kpis.stopping_distance > 15.0
+    # a car standing still has no sideslip angle
+    standing = res["chassis.speed"].values < 0.3
+    assert standing[-1] and np.isnan(res["chassis.sideslip"].values[standing]).all()
+    assert np.isfinite(res.kpis.peak_sideslip)
+
+
+def test_braking_on_uniform_friction_runs_to_standstill_as_the_kinematics_say():
+    sim = open_scenario("sedan_mu_split_braking", ["road.kind=flat"])
+    fractions = []
+    sim.progress = fractions.append
+    res = sim.run()
+    ds, k = res.data, res.kpis
+    assert fractions[-1] == 1.0  # a run ended by its stop condition is done
+    t, speed = ds["time"].values, ds["chassis.speed"].values
+    # the stop condition ends the complete run once the car has stood for 0.5 s
+    assert res.complete and t[-1] < 5.0
+    assert res.notes[-1].startswith(f"the run ends at {t[-1]:.4g} s: the vehicle has stood")
+    assert np.all(speed[t >= t[-1] - 0.5] < 0.1)
+    # stopping distance = v^2 / (2 a) with the mean deceleration measured from a_x
+    i0 = int(np.flatnonzero(ds["steering.brake"].values > 0.01)[0])
+    i1 = i0 + int(np.flatnonzero(speed[i0:] < 0.3)[0])
+    window = slice(i0, i1 + 1)
+    a = -np.trapezoid(ds["chassis.ax"].values[window], t[window]) / (t[i1] - t[i0])
+    assert 8.0 < a < 11.5  # locked tyres sliding on mu = 1
+    assert k.stopping_time == pytest.approx(t[i1] - t[i0])
+    assert k.stopping_distance == pytest.approx((speed[i0]**2 - speed[i1]**2) / (2 * a),
+                                                rel=0.03)
+
+
+def test_mu_split_braking_runs_to_standstill_with_finite_headline_numbers():
+    _, res = run("sedan_mu_split_braking")
+    k = res.kpis
+    assert res.complete and k.stopped == 1.0
+    assert res["chassis.speed"].values[-1] < 0.1
+    assert res["time"].values[-1] < res.stats["simulated_time"] + 1e-9 < 40.0
+    # the car spins more than one turn before it stands
+    assert np.isfinite(k.stopping_distance) and k.braking_yaw > 2 * math.pi
+    assert k.stopping_time > k.stopping_distance / (80 / 3.6)
 
 
 def test_asymmetric_brakes_pull_the_car_to_the_stronger_side():
@@ -60,6 +116,16 @@ def test_the_driver_holds_the_lane_in_the_crosswind():
     _, fixed = run("sedan_crosswind", "solver.end_time=4")
     _, held = run("sedan_crosswind_driver", "solver.end_time=4")
     assert abs(held.kpis.final_lateral_position) < 0.2 * abs(fixed.kpis.final_lateral_position)
+
+
+@pytest.mark.parametrize("name, speed", [("sedan_step_steer_20", 20.0),
+                                         ("sedan_obstacle", 40 / 3.6)])
+def test_the_speed_controller_starts_in_its_steady_state_without_a_sag(name, speed):
+    _, res = run(name, "solver.end_time=1")
+    v = res["chassis.speed"].values
+    # before: zero throttle at the start, the speed sagged by 1.0 % (20 m/s) and 1.6 %
+    assert np.max(np.abs(v / speed - 1.0)) < 1e-3
+    assert res["steering.throttle"].values[0] > 0.05
 
 
 def coast_down(t, v0, a0, k):
@@ -126,6 +192,27 @@ def test_the_closed_loop_driver_gets_through_iso_3888_2_without_touching_a_cone(
     assert k.entry_speed == pytest.approx(speed / 3.6, rel=0.01)
     # the lane change is a severe one: well over half the friction limit
     assert abs(k.course_peak_lateral_acceleration) > 5.0
+
+
+def test_line_planning_is_timed_reported_and_cached_outside_the_wall_time(tmp_path,
+                                                                         monkeypatch):
+    from vehdyn.driver import course_line
+
+    monkeypatch.setenv("VEHDYN_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(course_line, "_PLANS", {})
+    fractions = []
+    sim = open_scenario("sedan_double_lane_change", ["solver.end_time=0.02"])
+    sim.planning_progress = fractions.append
+    cold = sim.run().stats
+    assert cold["planning_time"] > 1.0 and cold["wall_time"] < 0.5 * cold["planning_time"]
+    assert len(fractions) > 10 and fractions == sorted(fractions) and fractions[-1] == 1.0
+    monkeypatch.setattr(course_line, "_PLANS", {})  # what a new process starts with
+    fractions.clear()
+    sim = open_scenario("sedan_double_lane_change", ["solver.end_time=0.02"])
+    sim.planning_progress = fractions.append
+    warm = sim.run().stats
+    assert warm["planning_time"] < 0.05 * cold["planning_time"] and fractions == []
+    assert "planning_time" not in run("sedan_step_steer_20", "solver.end_time=0.02")[1].stats
 
 
 def test_sine_with_dwell_the_car_without_esc_recovers_as_fmvss_126_asks():

@@ -59,6 +59,30 @@ class DriverRun:
                         if spec.path_following else None)
         self.distance = 0.0
 
+    @property
+    def plans_line(self) -> bool:
+        """True when the driver plans a line through cones before it drives."""
+        return self.lateral is not None and self.spec.path_following.path.plans_line
+
+    def prepare(self, progress=None) -> None:
+        """What the driver does before the run (plans its line), calling progress(fraction)
+        while it plans."""
+        if self.lateral is not None:
+            self.lateral.prepare(progress)
+
+    @property
+    def controls_speed_at_start(self) -> bool:
+        """True when the speed controller, not a pedal signal, works the pedals at t = 0."""
+        s = self.spec
+        return (self._speed is not None and s.brake(0.0) <= 0.01
+                and s.speed_control.release_distance != 0.0)
+
+    def start_speed_controller_at(self, throttle: float) -> None:
+        """Start the speed controller in the steady state of `throttle` [-] (no-op without
+        one)."""
+        if self._speed is not None:
+            self._speed.start_at(throttle)
+
     def __call__(self, state: VehicleState, dt: float) -> DriverInputs:
         s, t = self.spec, state.time
         if self.lateral is not None:
