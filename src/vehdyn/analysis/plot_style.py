@@ -3,8 +3,18 @@
 from __future__ import annotations
 
 
+def new_figure(width: float, height: float):
+    """A matplotlib Figure of width x height [in] with constrained layout, made without pyplot:
+    it needs no screen, leaves the user's backend alone (a notebook keeps showing its figures
+    inline) and is not kept alive by pyplot's figure manager."""
+    from matplotlib.figure import Figure
+
+    return Figure(figsize=(width, height), layout="constrained")
+
+
 def label_axes(ax, title: str, xlabel: str, ylabel: str, legend: bool = True) -> None:
-    """Title, axis labels, a light grid and a small legend (when something is labelled)."""
+    """Title, axis labels ('quantity [unit]'), a light grid and a small legend (when
+    something is labelled)."""
     ax.set_title(title)
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
