@@ -199,7 +199,8 @@ class CarSimulation:
         return Result(ds, kpis, units, stats, plot_car, complete)
 
     def _course_attrs(self, ds) -> None:
-        """Cone positions of an ISO course, global [m], as attributes (for plots)."""
+        """Cone positions of an ISO course, global [m], and the body footprint (reach ahead of
+        and behind the CG, width [m]) as attributes (for plots)."""
         follow = self.scenario.driver.path_following
         course = follow.path.course(self.params.chassis.overall_width) if follow else None
         if course is None or ds.sizes.get("time", 0) == 0:
@@ -207,4 +208,6 @@ class CarSimulation:
         x0, y0 = float(ds["chassis.x"][0]), float(ds["chassis.y"][0])
         ds.attrs["course_cones_x"] = course.cones[:, 0] + follow.path.course_start + x0
         ds.attrs["course_cones_y"] = course.cones[:, 1] + y0
+        ahead, behind, width = self.params.footprint()  # the body outline of the path plot
+        ds.attrs.update(footprint_ahead=ahead, footprint_behind=behind, footprint_width=width)
 
