@@ -14,13 +14,17 @@ LOAD_FACTORS = (0.5, 1.0, 2.0)
 
 
 def plot_curves(tire: TireParameters, path: Path, combination: Combination = "normalized"):
-    """Four panels: Fx(sx), Fy(alpha), Mz(alpha) at three loads; combined Fx-Fy at FzN."""
-    import matplotlib
+    """Write the four panels of curves_figure to `path` (PNG)."""
+    curves_figure(tire, combination).savefig(path, dpi=110)
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(2, 2, figsize=(11, 8.5), constrained_layout=True)
+def curves_figure(tire: TireParameters, combination: Combination = "normalized"):
+    """Four panels: Fx(sx), Fy(alpha), Mz(alpha) at three loads; combined Fx-Fy at FzN (a
+    matplotlib Figure, made without pyplot)."""
+    from ..analysis.plot_style import new_figure
+
+    fig = new_figure(11, 8.5)
+    ax = fig.subplots(2, 2)
     sx = np.linspace(-1.0, 1.0, 801)
     alpha = np.radians(np.linspace(-25.0, 25.0, 801))
     for k in LOAD_FACTORS:
@@ -31,19 +35,21 @@ def plot_curves(tire: TireParameters, path: Path, combination: Combination = "no
         ax[0, 1].plot(np.degrees(alpha), side.fy / 1e3, label=label)
         ax[1, 0].plot(np.degrees(alpha), side.mz, label=label)
     _combined_panel(ax[1, 1], tire, combination)
-    labels = [("longitudinal force", "slip sx [-]", "Fx [kN]"),
-              ("lateral force", "slip angle [deg]", "Fy [kN]"),
-              ("self-aligning torque", "slip angle [deg]", "Mz [N*m]"),
-              (f"combined slip at FzN ({combination})", "Fx [kN]", "Fy [kN]")]
+    labels = [("longitudinal force", "longitudinal slip sx [-]", "longitudinal force Fx [kN]"),
+              ("lateral force", "slip angle [deg]", "lateral force Fy [kN]"),
+              ("self-aligning torque", "slip angle [deg]", "aligning torque Mz [N*m]"),
+              (f"combined slip at FzN ({combination})", "longitudinal force Fx [kN]",
+               "lateral force Fy [kN]")]
     for a, (title, xl, yl) in zip(ax.flat, labels, strict=True):
         a.set_title(title)
         a.set_xlabel(xl)
         a.set_ylabel(yl)
         a.grid(True, alpha=0.3)
+    for a in ax.flat[:3]:
         a.legend(fontsize=8)
+    ax[1, 1].legend(fontsize=8, loc="lower center")  # the curves lie in the upper half
     fig.suptitle(f"TMeasy {tire.name}")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    return fig
 
 
 def _combined_panel(ax, tire: TireParameters, combination: Combination) -> None:
