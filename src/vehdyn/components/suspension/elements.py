@@ -7,6 +7,7 @@ positive in tension. A coil spring at design is compressed by its preload, so it
 
 from __future__ import annotations
 
+import exudyn as exu
 import numpy as np
 from exudyn.itemInterface import (
     MarkerBodyRigid,
@@ -81,9 +82,10 @@ def add_bushing(mbs, body0: Body, body1: Body, position, axis, bushing: BushingP
     k = np.diag([b.axial_stiffness, b.radial_stiffness, b.radial_stiffness, 0.0,
                  b.conical_stiffness, b.conical_stiffness])
     frame = frame_with_x(axis)  # reference configuration: body frames are global
-    markers = [mbs.AddMarker(MarkerBodyRigid(bodyNumber=body.body,
-                                             localPosition=local_point(body, position)))
+    # the markers carry the bushing frame (Exudyn >= 1.12.244; rotationMarker0/1 deprecated)
+    markers = [mbs.AddMarker(MarkerBodyRigid(
+        bodyNumber=body.body, localHT=exu.HT(rotation=frame,
+                                             translation=local_point(body, position))))
                for body in (body0, body1)]
     return mbs.AddObject(ObjectConnectorRigidBodySpringDamper(
-        name=name, markerNumbers=markers, stiffness=k, damping=k * b.damping_time,
-        rotationMarker0=frame, rotationMarker1=frame))
+        name=name, markerNumbers=markers, stiffness=k, damping=k * b.damping_time))
