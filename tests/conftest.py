@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+from pathlib import Path
 
 import matplotlib
 import pytest
@@ -10,10 +11,31 @@ from hypothesis import settings
 
 matplotlib.use("Agg")
 
+SOLUTION_FOLDER = Path("solution")
+"""where Exudyn writes coordinatesSolution.txt unless solution.file.write is False"""
+
 # CI explores the same examples every run (no flaky new finds); locally hypothesis varies them
 settings.register_profile("ci", derandomize=True, print_blob=True)
 if os.environ.get("CI"):
     settings.load_profile("ci")
+
+
+def _solution_files() -> dict[str, float]:
+    """Files in Exudyn's solution folder of the working directory, with their times [s]."""
+    if not SOLUTION_FOLDER.is_dir():
+        return {}
+    return {p.name: p.stat().st_mtime for p in SOLUTION_FOLDER.iterdir()}
+
+
+@pytest.fixture(autouse=True)
+def _writes_no_solution_file(request):
+    """Fails the test that makes Exudyn write its solution file into the working folder (the
+    repository when pytest runs there): every settings object needs solution.file.write off."""
+    before = _solution_files()
+    yield
+    if _solution_files() != before:
+        pytest.fail(f"{request.node.nodeid} wrote {SOLUTION_FOLDER}/ in {Path.cwd()}: a "
+                    "SimulationSettings without solution.file.write = False", pytrace=False)
 
 
 @pytest.fixture(scope="session")

@@ -17,6 +17,7 @@ import pytest
 from exudyn.utilities import MarkerBodyRigid, RigidBodyInertia, TorsionalSpringDamper
 
 from vehdyn.analysis.modal import system_modes
+from vehdyn.core.solver import static_settings
 from vehdyn.simulations import open_model_at_rest
 from vehdyn.vehicles.tracked_modal import (
     hand_calculation,
@@ -48,9 +49,7 @@ def test_constraint_stiffness_gives_the_pendulum_its_gravity_stiffness():
     m1 = mbs.AddMarker(MarkerBodyRigid(bodyNumber=body, localHT=turn))
     mbs.AddObject(TorsionalSpringDamper(markerNumbers=[m0, m1], stiffness=k_t))
     mbs.Assemble()
-    settings = exu.SimulationSettings()
-    settings.staticSolver.verboseMode = 0
-    assert mbs.SolveStatic(settings)
+    assert mbs.SolveStatic(static_settings())  # vehdyn's preset: no solution file
     inertia = mass * length**2 + 1e-4
     full = system_modes(mbs).frequencies
     raw = system_modes(mbs, constraint_stiffness=False).frequencies

@@ -1,0 +1,45 @@
+"""vehdyn leaves no files behind (Exudyn writes solution/coordinatesSolution.txt into the working
+folder unless told not to) and builds its vehicles with Exudyn's current API."""
+
+from __future__ import annotations
+
+import warnings
+
+import pytest
+
+from vehdyn.car_scenario import load_car_model
+from vehdyn.simulations import open_model_at_rest, open_scenario
+from vehdyn.tire.params import load_tire
+from vehdyn.tire.rig import run_rig
+from vehdyn.vehicles.car_kinematics import KinematicsRig
+from vehdyn.vehicles.tracked_modal import tracked_modes
+
+
+@pytest.mark.slow
+def test_static_dynamic_modal_and_rig_solves_leave_the_working_folder_empty(tmp_path,
+                                                                            monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    open_scenario("sedan_step_steer_15", ["solver.end_time=2"]).run()  # static + dynamic
+    KinematicsRig(load_car_model("sedan", [])).solve()
+    run_rig(load_tire("passenger_225_40_R18"), fz=4000.0, speed=10.0, long_slip=0.05,
+            slip_angle=0.0, end_time=0.05)
+    tank = open_model_at_rest("pt91")
+    tank.solve_static()
+    tank.dae()
+    tracked_modes(tank)
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+BUSHING = ("model.rear.pivot_bushing={radial_stiffness=3e6, axial_stiffness=1e6, "
+           "conical_stiffness=1e7}")
+
+
+def test_the_vehicles_are_built_without_deprecated_exudyn_arguments():
+    """Both kinds, the car also with the optional pivot bushing (a rigid-body spring-damper)."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        for model, overrides in (("sedan", []), ("sedan", [BUSHING]), ("pt91", [])):
+            open_model_at_rest(model, overrides).build()
+    deprecated = [f"{w.filename}:{w.lineno}: {w.message}" for w in caught
+                  if issubclass(w.category, DeprecationWarning)]
+    assert deprecated == []
