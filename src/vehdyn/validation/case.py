@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
@@ -35,6 +35,11 @@ class ColumnMap(Strict):
     """justification of the sign and unit mapping"""
 
 
+REFERENCE_LABELS = {"measurement": "measured", "regression": "regression reference",
+                    "model": "model reference"}
+"""how a report names the data of each reference_kind"""
+
+
 class DataSpec(Strict):
     """The measured (or reference) data file."""
 
@@ -52,6 +57,14 @@ class DataSpec(Strict):
     [s]"""
     source: str = ""
     """where the data comes from"""
+    reference_kind: Literal["measurement", "regression", "model"] = "measurement"
+    """what the data is: a measurement, a regression reference (an earlier run of this model)
+    or another model's result (e.g. the linear single-track model)"""
+
+    @property
+    def reference_label(self) -> str:
+        """The data's name in reports, e.g. 'measured' or 'regression reference'."""
+        return REFERENCE_LABELS[self.reference_kind]
 
 
 class Criteria(Strict):

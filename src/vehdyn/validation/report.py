@@ -1,5 +1,7 @@
-"""Validation report: a console table and an HTML page with overlays (measured vs simulated,
-with the ISO/TS 18571 inner and outer corridors) and the metric tables."""
+"""Validation report: a console table and an HTML page with a summary, the metric and check
+tables (with units) and overlays of each channel on its reference (a measurement, a regression
+reference or another model's result, labelled as such) with the ISO/TS 18571 inner and outer
+corridors."""
 
 from __future__ import annotations
 
@@ -10,62 +12,139 @@ from pathlib import Path
 
 import numpy as np
 
-from .runner import CaseResult, ComparisonResult
+from .quantities import QUANTITIES
+from .runner import CaseResult, CheckResult, ComparisonResult
 
-COLUMNS = ("iso_overall", "iso_corridor", "iso_phase", "iso_magnitude", "iso_slope",
-           "nrmse", "correlation", "peak_value_error", "peak_time_error")
+METRIC_HEADERS = {"iso_overall": "ISO/TS 18571 overall [-]", "iso_corridor": "corridor [-]",
+                  "iso_phase": "phase [-]", "iso_magnitude": "magnitude [-]",
+                  "iso_slope": "slope [-]", "nrmse": "NRMSE [-]",
+                  "correlation": "correlation [-]", "peak_value_error": "peak error [-]",
+                  "peak_time_error": "peak time error [s]"}
+"""the metrics of a comparison table and their headers"""
+STYLE = ("body{font-family:sans-serif;max-width:64em;margin:auto;padding:0 1em}"
+         ".scroll{overflow-x:auto}table{border-collapse:collapse;margin:0.5em 0}"
+         "td,th{padding:2px 8px;text-align:right;border-bottom:1px solid #ddd}"
+         "th{vertical-align:bottom}td.text,th.text{text-align:left;overflow-wrap:anywhere}"
+         "img{max-width:100%}.fail,.error{color:#b00}.pass{color:#070}.skip{color:#850}")
+
+
+def check_unit(quantity: str) -> str:
+    """SI unit of a scalar quantity ('-' when it has none)."""
+    unit = QUANTITIES[quantity][1] if quantity in QUANTITIES else ""
+    return "-" if unit in ("", "1") else unit
+
+
+def reference_label(result: CaseResult) -> str:
+    """What the case compares with, e.g. 'measured' or 'regression reference'."""
+    if result.reference is None:
+        return "scalar checks"
+    return result.reference.reference_label
 
 
 def table_lines(results: list[CaseResult]) -> list[str]:
-    """One line per compared channel (and per skipped or failed case)."""
-    head = f"{'case':28s} {'channel':24s} {'rating':>7s} {'nrmse':>7s} {'corr':>6s} " \
+    """One line per compared channel and per scalar check (and per skipped or failed case)."""
+    width = max([24, *(len(c.channel) for r in results for c in r.comparisons),
+                 *(len(c.quantity) for r in results for c in r.checks)])
+    head = f"{'case':28s} {'channel':{width}s} {'rating':>7s} {'nrmse':>7s} {'corr':>6s} " \
            f"{'peak':>7s} {'dt_pk':>6s}  verdict"
     out = [head, "-" * len(head)]
     for r in results:
         for c in r.checks:
-            out.append(f"{r.name:28s} {c.quantity:24s} {c.value:.5g} (expected {c.expected:.5g}"
-                       f" +- {c.tolerance:.2g})  {'pass' if c.passed else 'FAIL'}")
+            unit = "" if check_unit(c.quantity) == "-" else f" {check_unit(c.quantity)}"
+            out.append(f"{r.name:28s} {c.quantity:{width}s} {c.value:.5g}{unit} (expected "
+                       f"{c.expected:.5g} +- {c.tolerance:.2g}{unit})  "
+                       f"{'pass' if c.passed else 'FAIL'}")
         if not r.comparisons and not r.checks:
-            out.append(f"{r.name:28s} {'-':24s} {'':>7s} {'':>7s} {'':>6s} {'':>7s} "
+            out.append(f"{r.name:28s} {'-':{width}s} {'':>7s} {'':>7s} {'':>6s} {'':>7s} "
                        f"{'':>6s}  {r.status.upper()}: {r.message}")
         for c in r.comparisons:
             m = c.metrics
-            out.append(f"{r.name:28s} {c.channel:24s} {m['iso_overall']:7.3f} "
+            out.append(f"{r.name:28s} {c.channel:{width}s} {m['iso_overall']:7.3f} "
                        f"{m['nrmse']:7.3f} {m['correlation']:6.3f} "
                        f"{m['peak_value_error']:+7.3f} "
                        f"{m['peak_time_error']:+6.2f}  {'pass' if c.passed else 'FAIL'}")
     return out
 
 
-def _overlay_png(c: ComparisonResult, unit: str) -> str:
-    import matplotlib
+def _overlay_png(c: ComparisonResult, unit: str, reference: str) -> str:
+    """The channel against its reference with the ISO/TS 18571 corridors, as base64 PNG."""
+    from ..analysis.plot_style import new_figure
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(7.5, 3.2), constrained_layout=True)
+    fig = new_figure(7.5, 3.2)
+    ax = fig.subplots()
     amp = float(np.max(np.abs(c.measured))) or 1.0
     for width, alpha in ((0.5, 0.10), (0.05, 0.25)):  # ISO/TS 18571 outer and inner corridor
         ax.fill_between(c.time, c.measured - width * amp, c.measured + width * amp,
                         color="tab:blue", alpha=alpha, linewidth=0)
-    ax.plot(c.time, c.measured, color="tab:blue", label="measured")
+    ax.plot(c.time, c.measured, color="tab:blue", label=reference)
     ax.plot(c.time, c.simulated, color="tab:red", label="simulated")
-    ax.set(xlabel="t [s]", ylabel=f"{c.channel} [{unit}]")
+    ax.set(xlabel="time [s]", ylabel=f"{c.channel} [{unit or '-'}]")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=90)
-    plt.close(fig)
     return base64.b64encode(buf.getvalue()).decode("ascii")
 
 
+def _table(headers: list[str], rows: list[list[str]], text_columns: int = 1) -> str:
+    """An HTML table in a horizontally scrolling box; the first text_columns cells of a row
+    are left-aligned text (they wrap), the others numbers. Cells are HTML already."""
+    def cells(tag, values):
+        text = " class='text'"
+        return "".join(f"<{tag}{text if i < text_columns else ''}>{v}</{tag}>"
+                       for i, v in enumerate(values))
+    body = "".join(f"<tr>{cells('td', row)}</tr>" for row in rows)
+    return f"<div class='scroll'><table><tr>{cells('th', headers)}</tr>{body}</table></div>"
+
+
+def _verdict(status: str) -> str:
+    return f"<span class='{status}'>{status}</span>"
+
+
+def _summary_html(results: list[CaseResult]) -> str:
+    """One row per case: what it compares with, how many signals or checks, the lowest
+    rating, the verdict."""
+    rows = []
+    for r in results:
+        ratings = [c.metrics["iso_overall"] for c in r.comparisons]
+        compared = ", ".join(filter(None, [
+            f"{len(r.comparisons)} channels" if r.comparisons else "",
+            f"{len(r.checks)} checks" if r.checks else ""])) or "-"
+        rows.append([f"<a href='#{html.escape(r.name)}'>{html.escape(r.name)}</a>",
+                     html.escape(reference_label(r)), compared,
+                     f"{min(ratings):.3f}" if ratings else "-", _verdict(r.status)])
+    return _table(["case", "compared with", "compared", "lowest ISO/TS 18571 rating [-]",
+                   "verdict"], rows, text_columns=3)
+
+
+def _checks_html(checks: list[CheckResult]) -> str:
+    rows = [[html.escape(c.quantity), html.escape(c.source), html.escape(check_unit(c.quantity)),
+             f"{c.value:.5g}", f"{c.expected:.5g}", f"&plusmn; {c.tolerance:.2g}",
+             _verdict("pass" if c.passed else "fail")] for c in checks]
+    return _table(["quantity", "source of the expectation", "unit", "value", "expected",
+                   "tolerance", "verdict"], rows, text_columns=3)
+
+
+def _comparisons_html(comparisons: list[ComparisonResult]) -> str:
+    rows = [[html.escape(c.channel), *(f"{c.metrics[k]:.3f}" for k in METRIC_HEADERS),
+             _verdict("pass" if c.passed else "fail")] for c in comparisons]
+    return _table(["channel", *METRIC_HEADERS.values(), "verdict"], rows)
+
+
+def _reference_html(r: CaseResult) -> str:
+    if r.reference is None:
+        return ""
+    source = f": {html.escape(r.reference.source)}" if r.reference.source else ""
+    return (f"<p>Compared with: {html.escape(reference_label(r))} "
+            f"({html.escape(r.reference.file)}){source}</p>")
+
+
 def _estimates_html(fit) -> list[str]:
-    rows = "".join(f"<tr><td style='text-align:left'>{html.escape(e.key)}</td><td>{e.initial:.5g}"
-                   f"</td><td>{e.value:.5g}</td><td>&plusmn; {e.half_width:.3g}</td><td>"
-                   f"{html.escape(e.warning)}</td></tr>" for e in fit.estimates)
+    rows = [[html.escape(e.key), f"{e.initial:.5g}", f"{e.value:.5g}",
+             f"&plusmn; {e.half_width:.3g}", html.escape(e.warning)] for e in fit.estimates]
     return [f"<h2>Identified parameters ({fit.evaluations} simulations, training residual RMS "
-            f"{fit.train_rms:.3f})</h2><table><tr><th>parameter</th><th>start</th>"
-            f"<th>estimate</th><th>95 %</th><th>warning</th></tr>{rows}</table>",
+            f"{fit.train_rms:.3f})</h2>",
+            _table(["parameter", "start", "estimate", "95 %", "warning"], rows),
             "<p>Scores below: the held-out window with the estimates.</p>"]
 
 
@@ -74,34 +153,23 @@ def write_html(results: list[CaseResult], folder: Path, identification=None) -> 
     and return its path."""
     folder.mkdir(parents=True, exist_ok=True)
     parts = ["<!doctype html><html><head><meta charset='utf-8'><title>vehdyn validation"
-             "</title><style>body{font-family:sans-serif;max-width:60em;margin:auto}"
-             "td,th{padding:2px 8px;text-align:right}.fail{color:#b00}.pass{color:#070}"
-             "</style></head><body><h1>vehdyn validation</h1>",
-             "<pre>" + html.escape("\n".join(table_lines(results))) + "</pre>"]
+             f"</title><style>{STYLE}</style></head><body><h1>vehdyn validation</h1>",
+             _summary_html(results)]
     if identification is not None:
         parts += _estimates_html(identification)
     for r in results:
-        parts.append(f"<h2>{html.escape(r.name)}: <span class='{r.status}'>{r.status}</span>"
-                     f"</h2><p>{html.escape(r.message)}</p>")
+        parts.append(f"<h2 id='{html.escape(r.name)}'>{html.escape(r.name)}: "
+                     f"{_verdict(r.status)}</h2>{_reference_html(r)}")
+        if r.message:
+            parts.append(f"<p>{html.escape(r.message)}</p>")
         if r.checks:
-            parts.append("<table><tr><th>quantity</th><th>value</th><th>expected</th>"
-                         "<th>tolerance</th><th>verdict</th><th>source</th></tr>")
-            for c in r.checks:
-                parts.append(f"<tr><td>{html.escape(c.quantity)}</td><td>{c.value:.5g}</td>"
-                             f"<td>{c.expected:.5g}</td><td>{c.tolerance:.2g}</td><td>"
-                             f"{'pass' if c.passed else 'FAIL'}</td><td style='text-align:"
-                             f"left'>{html.escape(c.source)}</td></tr>")
-            parts.append("</table>")
+            parts.append(_checks_html(r.checks))
         if r.comparisons:
-            parts.append("<table><tr><th>channel</th>" +
-                         "".join(f"<th>{k}</th>" for k in COLUMNS) + "</tr>")
-            for c in r.comparisons:
-                parts.append(f"<tr><td>{html.escape(c.channel)}</td>" + "".join(
-                    f"<td>{c.metrics[k]:.3f}</td>" for k in COLUMNS) + "</tr>")
-            parts.append("</table>")
+            parts.append(_comparisons_html(r.comparisons))
         for c in r.comparisons:
             unit = r.result.data[c.channel].attrs.get("units", "") if r.result else ""
-            parts.append(f"<p><img src='data:image/png;base64,{_overlay_png(c, unit)}' "
+            parts.append(f"<p><img src='data:image/png;base64,"
+                         f"{_overlay_png(c, unit, reference_label(r))}' "
                          f"alt='{html.escape(c.channel)}'></p>")
     parts.append("</body></html>")
     path = folder / "index.html"

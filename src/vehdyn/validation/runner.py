@@ -13,7 +13,7 @@ from ..analysis.validation_metrics import compare as compare_signals
 from ..config import apply_overrides, read_toml, validate
 from ..errors import InputError, SimulationError
 from ..results import Result
-from .case import Case, ColumnMap, Comparison
+from .case import Case, ColumnMap, Comparison, DataSpec
 from .measurement import read_measurement
 from .quantities import Context
 
@@ -60,6 +60,8 @@ class CaseResult:
     checks: list[CheckResult] = field(default_factory=list)
     result: Result | None = None
     wall_time: float = 0.0
+    reference: DataSpec | None = None
+    """the case's data (what it is, its source), None for a case with scalar checks only"""
 
 
 def _split(overrides: list[str]) -> tuple[list[str], list[str]]:
@@ -188,7 +190,7 @@ def run_case(case: Case, extra: list[str] | None = None, window=None,
     if case.spec.data is not None and data_file is None:
         return CaseResult(case.name, "skip", f"data file {case.spec.data.file} not found "
                           "(put it next to the case, in $VEHDYN_VALIDATION_DATA or in "
-                          "../shared/validation-data)")
+                          "../shared/validation-data)", reference=case.spec.data)
     comps, result = [], None
     try:
         checks = run_checks(case, context or Context())
@@ -200,10 +202,11 @@ def run_case(case: Case, extra: list[str] | None = None, window=None,
                                      case.spec.data.resample) for c in case.spec.compare]
     except (InputError, SimulationError, ValueError, KeyError) as exc:
         msg = exc.one_line() if isinstance(exc, InputError) else str(exc)
-        return CaseResult(case.name, "error", msg, wall_time=time.perf_counter() - t0)
+        return CaseResult(case.name, "error", msg, wall_time=time.perf_counter() - t0,
+                          reference=case.spec.data)
     failures = [f for c in comps for f in c.failures]
     failures += [f"{c.quantity} = {c.value:.4g}, expected {c.expected:.4g} +- {c.tolerance:.2g}"
                  for c in checks if not c.passed]
     status = "fail" if failures else "pass"
     return CaseResult(case.name, status, "; ".join(failures), comps, checks, result,
-                      time.perf_counter() - t0)
+                      time.perf_counter() - t0, reference=case.spec.data)
