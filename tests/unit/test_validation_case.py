@@ -76,3 +76,79 @@ def test_a_simulation_shorter_than_the_window_fails_and_units_must_match():
     wrong = Comparison(channel="a", measured=ColumnMap(column="a", unit="m/s"))
     with pytest.raises(ValueError, match="dimension"):
         compare_channel(wrong, result, t_meas, t_meas)
+
+
+def fake_checkout(root, with_data: bool):
+    """root/checkout (vehdyn's pyproject.toml, the package in a venv inside it) and, with
+    with_data, root/shared/validation-data/far.csv beside it; returns the package's case.py."""
+    checkout = root / "checkout"
+    checkout.mkdir()
+    (checkout / "pyproject.toml").write_text('[project]\nname = "vehdyn"\n')
+    if with_data:
+        (root / "shared" / "validation-data").mkdir(parents=True)
+        (root / "shared" / "validation-data" / "far.csv").write_text("t\n0\n")
+    return checkout / ".ci-venv/lib/python3.11/site-packages/vehdyn/validation/case.py"
+
+
+def test_the_checkout_is_found_from_the_package_location(tmp_path, monkeypatch):
+    import vehdyn.validation.case as case_module
+
+    monkeypatch.setattr(case_module, "__file__", str(fake_checkout(tmp_path, False)))
+    assert case_module.checkout_folder() == tmp_path / "checkout"
+    elsewhere = tmp_path / "venv/lib/python3.11/site-packages/vehdyn/validation/case.py"
+    monkeypatch.setattr(case_module, "__file__", str(elsewhere))
+    assert case_module.checkout_folder() is None  # a wheel outside any checkout
+
+
+def test_data_beside_the_checkout_is_found_whatever_the_working_folder(tmp_path, monkeypatch):
+    import vehdyn.validation.case as case_module
+
+    monkeypatch.delenv("VEHDYN_VALIDATION_DATA", raising=False)
+    monkeypatch.setattr(case_module, "__file__", str(fake_checkout(tmp_path, True)))
+    case_folder, work = tmp_path / "case", tmp_path / "somewhere" / "else"
+    case_folder.mkdir()
+    work.mkdir(parents=True)
+    monkeypatch.chdir(work)
+    assert find_data("far.csv", case_folder) == tmp_path / "shared/validation-data/far.csv"
+
+
+def test_the_working_folder_is_not_searched(tmp_path, monkeypatch):
+    """../shared/validation-data relative to the working folder is no place to look: the
+    result of a run must not depend on where it is started."""
+    import vehdyn.validation.case as case_module
+
+    monkeypatch.delenv("VEHDYN_VALIDATION_DATA", raising=False)
+    (tmp_path / "a").mkdir()
+    monkeypatch.setattr(case_module, "__file__", str(fake_checkout(tmp_path / "a", False)))
+    work = tmp_path / "b" / "work"
+    (tmp_path / "b" / "shared" / "validation-data").mkdir(parents=True)
+    (tmp_path / "b" / "shared" / "validation-data" / "far.csv").write_text("t\n0\n")
+    work.mkdir()
+    monkeypatch.chdir(work)
+    assert find_data("far.csv", tmp_path) is None
+
+
+def test_the_environment_folder_is_found_from_any_working_folder(tmp_path, monkeypatch):
+    data = tmp_path / "data"
+    data.mkdir()
+    (data / "far.csv").write_text("t\n0\n")
+    monkeypatch.setenv("VEHDYN_VALIDATION_DATA", str(data))
+    monkeypatch.chdir(tmp_path)
+    assert find_data("far.csv", tmp_path / "no_case_here") == data / "far.csv"
+
+
+def test_a_case_without_its_data_is_skipped_naming_the_places_searched(tmp_path, monkeypatch):
+    from vehdyn.validation.case import checkout_folder
+    from vehdyn.validation.runner import run_case
+
+    monkeypatch.delenv("VEHDYN_VALIDATION_DATA", raising=False)
+    (tmp_path / "case.toml").write_text(
+        'name = "absent"\nscenario = "sedan_step_steer_15"\n[data]\nfile = "absent.csv"\n'
+        '[[compare]]\nchannel = "chassis.yaw_rate"\nmeasured = { column = "r" }\n')
+    result = run_case(load_case(tmp_path))
+    assert result.status == "skip"
+    assert str(tmp_path / "absent.csv") in result.message
+    assert "$VEHDYN_VALIDATION_DATA is not set" in result.message
+    if checkout_folder() is not None:
+        assert str(checkout_folder().parent / "shared/validation-data/absent.csv") in \
+            result.message

@@ -18,7 +18,7 @@ from ..errors import InputError
 from ..units import Time
 
 DATA_ENV = "VEHDYN_VALIDATION_DATA"
-"""environment variable: a folder searched first for measured data files"""
+"""environment variable: a folder searched for data files not found next to their case"""
 
 
 class ColumnMap(Strict):
@@ -44,8 +44,9 @@ class DataSpec(Strict):
     """The measured (or reference) data file."""
 
     file: str
-    """CSV; relative to the case folder, or found in $VEHDYN_VALIDATION_DATA or
-    ../shared/validation-data next to the repository"""
+    """CSV, looked for (data_candidates) as given (absolute, or relative to the case folder),
+    then by name in $VEHDYN_VALIDATION_DATA and in shared/validation-data beside the
+    checkout"""
     time_column: str = "time"
     time_unit: str = "s"
     time_from_first_row: bool = True
@@ -196,17 +197,54 @@ class Case:
         """The data file, or None when it is not on this machine (or the case has none)."""
         return find_data(self.spec.data.file, self.folder) if self.spec.data else None
 
+    def data_missing_message(self) -> str:
+        """Why the case's data file was not found: the places searched, in order."""
+        return data_missing_message(self.spec.data.file, self.folder)
 
-def find_data(file: str, folder: Path) -> Path | None:
-    """First existing of: file as given (absolute or relative to the case folder),
-    $VEHDYN_VALIDATION_DATA/<name>, <repository>/../shared/validation-data/<name>."""
+
+SHARED_DATA = Path("shared") / "validation-data"
+"""the data folder beside the checkout: <checkout>/../shared/validation-data"""
+
+
+def checkout_folder() -> Path | None:
+    """The vehdyn checkout this package runs from: the nearest folder above the package with
+    vehdyn's pyproject.toml (an editable install, or a virtual environment inside the
+    checkout); None for a package installed elsewhere."""
+    for folder in Path(__file__).resolve().parents:
+        project = folder / "pyproject.toml"
+        if project.is_file() and 'name = "vehdyn"' in project.read_text(encoding="utf-8"):
+            return folder
+    return None
+
+
+def data_candidates(file: str, folder: Path) -> list[Path]:
+    """Where a data file is looked for, in order, independent of the working directory:
+    the file as given (absolute, or relative to the case folder), then its name in
+    $VEHDYN_VALIDATION_DATA (when set) and in shared/validation-data beside the checkout
+    (when the package runs from one)."""
     path = Path(file)
-    candidates = [path if path.is_absolute() else folder / path]
+    if path.is_absolute():
+        return [path]
+    candidates = [folder / path]
     if os.environ.get(DATA_ENV):
         candidates.append(Path(os.environ[DATA_ENV]) / path.name)
-    for repo in (Path(__file__).resolve().parents[3], Path.cwd()):  # checkout, working dir
-        candidates.append(repo.parent / "shared" / "validation-data" / path.name)
-    return next((c for c in candidates if c.is_file()), None)
+    checkout = checkout_folder()
+    if checkout is not None:
+        candidates.append(checkout.parent / SHARED_DATA / path.name)
+    return candidates
+
+
+def find_data(file: str, folder: Path) -> Path | None:
+    """The first existing of data_candidates(file, folder), or None."""
+    return next((c for c in data_candidates(file, folder) if c.is_file()), None)
+
+
+def data_missing_message(file: str, folder: Path) -> str:
+    """One line: the data file was not found, where it was looked for, how to point to it."""
+    tried = ", ".join(str(c) for c in data_candidates(file, folder))
+    unset = "" if os.environ.get(DATA_ENV) else f"; ${DATA_ENV} is not set"
+    return (f"data file {file} not found (looked in: {tried}{unset}); put it there or set "
+            f"${DATA_ENV} to its folder")
 
 
 def cases_folder() -> Path:

@@ -188,9 +188,8 @@ def run_case(case: Case, extra: list[str] | None = None, window=None,
     t0 = time.perf_counter()
     data_file = case.data_path()
     if case.spec.data is not None and data_file is None:
-        return CaseResult(case.name, "skip", f"data file {case.spec.data.file} not found "
-                          "(put it next to the case, in $VEHDYN_VALIDATION_DATA or in "
-                          "../shared/validation-data)", reference=case.spec.data)
+        return CaseResult(case.name, "skip", case.data_missing_message(),
+                          reference=case.spec.data)
     comps, result = [], None
     try:
         checks = run_checks(case, context or Context())
