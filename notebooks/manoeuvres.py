@@ -19,12 +19,11 @@
 # `vehdyn run <name>`. Some runs are shortened here to keep the notebook quick.
 
 # %%
-import matplotlib
-
-matplotlib.use("Agg")
+# %matplotlib inline
 import matplotlib.pyplot as plt
 import numpy as np
 
+from vehdyn.analysis.car_plots import car_figure
 from vehdyn.simulations import open_scenario
 
 
@@ -48,8 +47,9 @@ for speed in (15, 20, 25):
           f"response time {k.yaw_rate_peak_response_time:.3f} s, overshoot "
           f"{100 * k.yaw_rate_overshoot:.1f} %, gain {k.yaw_rate_gain:.3f} 1/s, steady ay "
           f"{k.lateral_acceleration_steady_state:.2f} m/s^2")
-ax[0].set(xlabel="t [s]", ylabel="yaw rate [deg/s]", title="step steer (CarDyn Figs. 2-4)")
-ax[1].set(xlabel="t [s]", ylabel="[kN]", title="left tie-rod force, tension + (Fig. 7)")
+ax[0].set(xlabel="time [s]", ylabel="yaw rate [deg/s]", title="step steer (CarDyn Figs. 2-4)")
+ax[1].set(xlabel="time [s]", ylabel="tie-rod force [kN]",
+          title="left tie-rod force, tension + (Fig. 7)")
 for a in ax:
     a.grid(alpha=0.3)
     a.legend()
@@ -69,12 +69,13 @@ for speed in ("60 km/h", "70 km/h"):
           f"{k.course_peak_lateral_acceleration:.2f} m/s^2, peak yaw rate "
           f"{np.degrees(k.course_peak_yaw_rate):.1f} deg/s, peak sideslip "
           f"{np.degrees(k.course_peak_sideslip):.2f} deg")
-res.plot("double_lane_change.png")
-fig, ax = plt.subplots(figsize=(12, 3))
-ax.plot(res["chassis.x"], res["chassis.y"], label="CG, 70 km/h")
-ax.plot(res.data.attrs["course_cones_x"], res.data.attrs["course_cones_y"], "^", label="cones")
-ax.set(xlabel="x [m]", ylabel="y [m]", title="ISO 3888-2 course")
-ax.legend()
+
+# %% [markdown]
+# The standard figure of the 70 km/h run (`vehdyn run ... --plot`): panel (f) draws the body
+# where it comes closest to a cone, with that clearance.
+
+# %%
+car_figure(res)
 
 # %% [markdown]
 # ## mu-split braking without ABS (ve-DYNA, seed 000)
@@ -88,7 +89,7 @@ for name in ("sedan_mu_split_braking", "sedan_mu_split_braking_driver"):
     print(f"{name}: yaw after braking {np.degrees(res.kpis.braking_yaw):.0f} deg, lateral "
           f"drift {res.kpis.braking_lateral_drift:.2f} m")
     ax.plot(res["time"], np.degrees(res["chassis.yaw"]), label=name)
-ax.set(xlabel="t [s]", ylabel="yaw [deg]")
+ax.set(xlabel="time [s]", ylabel="yaw angle [deg]")
 ax.legend()
 
 # %% [markdown]
@@ -99,18 +100,20 @@ res = run("sedan_obstacle")
 fig, ax = plt.subplots(1, 3, figsize=(15, 4))
 for c in ("FL", "FR", "RL", "RR"):
     ax[0].plot(res["time"], res[f"wheel_{c}.fz"] / 1e3, label=c)
-ax[0].set(xlabel="t [s]", ylabel="Fz [kN]", title="obstacle under the left wheels")
+ax[0].set(xlabel="time [s]", ylabel="vertical tyre force Fz [kN]",
+          title="obstacle under the left wheels")
 ax[0].legend()
 res = run("sedan_asymmetric_braking")
 print(f"asymmetric braking: yaw {np.degrees(res.kpis.braking_yaw):.1f} deg, drift "
       f"{res.kpis.braking_lateral_drift:.2f} m, stopping distance "
       f"{res.kpis.stopping_distance:.1f} m")
 ax[1].plot(res["chassis.x"], res["chassis.y"])
-ax[1].set(xlabel="x [m]", ylabel="y [m]", title="braking, right brakes -30 %")
+ax[1].set(xlabel="x [m]", ylabel="y [m]", title="CG path braking, right brakes -30 %")
 for name in ("sedan_crosswind", "sedan_crosswind_driver"):
     res = run(name)
     print(f"{name}: lateral deviation {res.kpis.final_lateral_position:.2f} m, peak yaw rate "
           f"{np.degrees(res.kpis.peak_yaw_rate):.2f} deg/s")
     ax[2].plot(res["time"], res["chassis.y"] - float(res["chassis.y"][0]), label=name)
-ax[2].set(xlabel="t [s]", ylabel="y [m]", title="20 m/s gust from the left at 1 s")
+ax[2].set(xlabel="time [s]", ylabel="lateral drift y [m]",
+          title="20 m/s gust from the left at 1 s")
 ax[2].legend()

@@ -21,16 +21,13 @@
 # plots the main channels and compares the trapezoidal obstacle with a sharp step.
 
 # %%
-import matplotlib
+# %matplotlib inline
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
-matplotlib.use("Agg")  # headless: the notebook runs in CI; figures render inline in Jupyter
-
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-
-import vehdyn  # noqa: E402
-from vehdyn.analysis.spectra import welch_psd  # noqa: E402
+import vehdyn
+from vehdyn.analysis.spectra import power_bandwidth, welch_psd
 
 SCENARIO = "pt91_obstacle_right"
 RIGHT = [f"R{i}" for i in range(1, 7)]
@@ -92,7 +89,7 @@ pd.Series(result.stats)
 fig, ax = plt.subplots(figsize=(8, 3))
 for p in scenario.points:
     ax.plot(result[f"{p}.x"], result[f"{p}.z"], label=p)
-ax.set(xlabel="x [m]", ylabel="z [m]", title="Hull points in the x-z plane")
+ax.set(xlabel="x [m]", ylabel="height z [m]", title="Hull points in the x-z plane")
 ax.legend()
 ax.grid(True)
 
@@ -108,7 +105,7 @@ for w in RIGHT:
     ax_z.plot(time, result[f"wheel_{w}.z"], label=w)
     ax_rel.plot(time, 1e3 * result[f"wheel_{w}.z_rel"], label=w)
 ax_z.set(ylabel="centre height [m]", title="Right road wheels")
-ax_rel.set(xlabel="time [s]", ylabel="travel from design [mm] (bump +)")
+ax_rel.set(xlabel="time [s]", ylabel="travel from design, bump + [mm]")
 ax_z.legend(ncol=6, fontsize="small")
 for a in (ax_z, ax_rel):
     a.grid(True)
@@ -138,8 +135,10 @@ f_pass = scenario.speed_control.speed / wheel_pitch
 fig, ax = plt.subplots(figsize=(8, 3))
 ax.semilogy(freq[1:], psd[1:])  # the 0 Hz bin is empty after detrending
 ax.axvline(f_pass, color="k", ls="--", lw=0.8, label=f"wheel passing {f_pass:.2f} Hz")
-ax.set(xlabel="frequency [Hz]", ylabel="PSD [m$^2$/Hz]", xlim=(0, 10),
-       title="Hull CG height")
+f_top = power_bandwidth(freq, psd, 0.999)  # the range that holds 99.9 % of the power
+ax.set(xlabel="frequency [Hz]", ylabel="PSD of hull z [m$^2$/Hz]", xlim=(0, np.ceil(2 * f_top) / 2),
+       ylim=(0.5 * psd[(freq > 0) & (freq <= f_top)].min(), 2 * psd.max()),
+       title=f"Hull CG height (99.9 % of the power below {f_top:.2g} Hz)")
 ax.legend()
 ax.grid(True, which="both")
 above = freq > 1.0

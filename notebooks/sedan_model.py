@@ -18,9 +18,7 @@
 # 330i-like, sources in the file).
 
 # %%
-import matplotlib
-
-matplotlib.use("Agg")
+# %matplotlib inline
 import matplotlib.pyplot as plt
 import numpy as np
 
@@ -77,9 +75,10 @@ ax[0].plot(ds["time"], np.degrees(ds["chassis.yaw_rate"]), label="yaw rate [deg/
 ax[0].plot(ds["time"], ds["chassis.ay"], label="ay [m/s^2]")
 ax[0].plot(ds["time"], np.degrees(ds["chassis.roll"]), label="roll [deg]")
 ax[0].legend()
-ax[0].set_xlabel("t [s]")
+ax[0].set_xlabel("time [s]")
+ax[0].set_ylabel("yaw rate [deg/s], ay [m/s^2], roll [deg]")
 for c in ("FL", "FR", "RL", "RR"):
     ax[1].plot(ds["time"], ds[f"wheel_{c}.fz"], label=c)
-ax[1].set_xlabel("t [s]")
-ax[1].set_ylabel("Fz [N]")
+ax[1].set_xlabel("time [s]")
+ax[1].set_ylabel("vertical tyre force Fz [N]")
 ax[1].legend()

@@ -19,9 +19,7 @@
 # dynamics make the force lag the slip.
 
 # %%
-import matplotlib
-
-matplotlib.use("Agg")
+# %matplotlib inline
 import matplotlib.pyplot as plt
 import numpy as np
 
@@ -49,8 +47,11 @@ for k in (0.5, 1.0, 2.0):
     side = flat_road_forces(tire, fz, 0.0, alpha)
     ax[1].plot(np.degrees(alpha), side.fy)
     ax[2].plot(np.degrees(alpha), side.mz)
-for a, t in zip(ax, ["Fx(sx) [N]", "Fy(alpha) [N]", "Mz(alpha) [N*m]"], strict=True):
-    a.set_title(t)
+labels = [("Fx(sx)", "longitudinal slip sx [-]", "longitudinal force Fx [N]"),
+          ("Fy(alpha)", "slip angle alpha [deg]", "lateral force Fy [N]"),
+          ("Mz(alpha)", "slip angle alpha [deg]", "aligning torque Mz [N*m]")]
+for a, (title, xlabel, ylabel) in zip(ax, labels, strict=True):
+    a.set(title=title, xlabel=xlabel, ylabel=ylabel)
     a.grid(alpha=0.3)
 ax[0].legend()
 
@@ -64,11 +65,13 @@ fig, ax = plt.subplots(1, 2, figsize=(11, 4))
 for mu in (law.mu0, 0.5, 0.1):
     ax[0].plot(sx, flat_road_forces(tire, tire.FzN, sx, 0.0, mu=mu).fx, label=f"mu = {mu}")
 ax[0].legend()
-ax[0].set_title("Fx(sx) on different friction")
+ax[0].set(title="Fx(sx) on different friction", xlabel="longitudinal slip sx [-]",
+          ylabel="longitudinal force Fx [N]")
 for deg in (1, 3, 6, 12):
     f = flat_road_forces(tire, tire.FzN, np.linspace(-1, 0.9, 400), np.radians(deg))
     ax[1].plot(f.fx, f.fy, label=f"alpha = {deg} deg")
-ax[1].set_title("Fx-Fy at FzN")
+ax[1].set(title="Fx-Fy at FzN", xlabel="longitudinal force Fx [N]",
+          ylabel="lateral force Fy [N]")
 ax[1].set_aspect("equal", adjustable="datalim")
 ax[1].legend()
 print("largest combined force at 12 deg:", round(float(np.hypot(f.fx, f.fy).max())),
@@ -97,6 +100,6 @@ for speed in (5.0, 20.0):
     print(f"{speed} m/s: relaxation length {v_star * tau:.3f} m, steady Fy {float(f.fy):.0f} N")
 ax.axhline(float(f.fy), color="k", lw=0.8, ls="--")
 ax.set_xlabel("distance rolled [m]")
-ax.set_ylabel("Fy [N]")
+ax.set_ylabel("lateral force Fy [N]")
 ax.set_title("lateral force after a step in slip (sy = 0.02)")
 ax.legend()

@@ -18,9 +18,7 @@
 # and shows one overlay.
 
 # %%
-import matplotlib
-
-matplotlib.use("Agg")
+# %matplotlib inline
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -28,13 +26,14 @@ import numpy as np
 
 from vehdyn.validation.case import load_case, shipped_cases
 from vehdyn.validation.quantities import Context
-from vehdyn.validation.report import table_lines, write_html
+from vehdyn.validation.report import reference_label, table_lines, write_html
 from vehdyn.validation.runner import run_case
 
 # %% [markdown]
 # ## All shipped cases
-# The real passenger-car record is read from `../shared/validation-data`; where it is absent
-# the case is skipped with a message.
+# The real passenger-car record is looked for next to its case, in `$VEHDYN_VALIDATION_DATA`
+# and in `shared/validation-data` beside the checkout (validation/README.md); where it is
+# absent the case is skipped with a message naming the places searched.
 
 # %%
 context = Context()
@@ -54,12 +53,12 @@ if replay.comparisons:
     for a, c in zip(ax, replay.comparisons, strict=True):
         amp = np.max(np.abs(c.measured))
         a.fill_between(c.time, c.measured - 0.5 * amp, c.measured + 0.5 * amp, alpha=0.1)
-        a.plot(c.time, c.measured, label="measured")
+        a.plot(c.time, c.measured, label=reference_label(replay))
         a.plot(c.time, c.simulated, label="simulated")
-        a.set_ylabel(c.channel)
+        a.set_ylabel(f"{c.channel} [{replay.result[c.channel].attrs['units']}]")
         a.set_title(f"ISO/TS 18571 rating {c.metrics['iso_overall']:.2f}")
         a.legend(fontsize=8)
-    ax[-1].set_xlabel("t [s]")
+    ax[-1].set_xlabel("time [s]")
 else:
     print(replay.status, replay.message)
 
