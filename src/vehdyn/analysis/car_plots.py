@@ -147,18 +147,22 @@ def closest_approach(x: np.ndarray, y: np.ndarray, yaw: np.ndarray, cones: np.nd
     Returns:
         sample index, cone index, clearance (negative: the cone is inside the body) [m]
     """
-    course = ConeCourse(name="plotted cones", vehicle_width=footprint[2], lanes=(),
-                        cones=cones, cone_lane=np.zeros(len(cones), dtype=int),
-                        cone_side=np.zeros(len(cones), dtype=int),
-                        length=float(np.ptp(cones[:, 0])))
-    per_cone = cone_clearances(x, y, yaw, course, *footprint)
+    per_cone = cone_clearances(x, y, yaw, _course(cones), *footprint)
     cone = int(np.argmin(per_cone))
-    near = np.flatnonzero(np.abs(x - cones[cone, 0]) <= sum(footprint))
-    single = ConeCourse(name="closest cone", vehicle_width=footprint[2], lanes=(),
-                        cones=cones[[cone]], cone_lane=np.zeros(1, dtype=int),
-                        cone_side=np.zeros(1, dtype=int), length=0.0)
-    at_sample = [cone_clearances(x[[i]], y[[i]], yaw[[i]], single, *footprint)[0] for i in near]
-    return int(near[int(np.argmin(at_sample))]), cone, float(per_cone[cone])
+    near = np.flatnonzero(np.abs(x - cones[cone, 0]) <= sum(footprint))  # the body reaches it
+    samples = near if near.size else np.arange(x.size)
+    single = _course(cones[[cone]])
+    at_sample = [cone_clearances(x[[i]], y[[i]], yaw[[i]], single, *footprint)[0]
+                 for i in samples]
+    return int(samples[int(np.argmin(at_sample))]), cone, float(per_cone[cone])
+
+
+def _course(cones: np.ndarray) -> ConeCourse:
+    """The cones as a course for iso_tracks.cone_clearances (lanes play no part there)."""
+    return ConeCourse(name="plotted cones", vehicle_width=0.0, lanes=(), cones=cones,
+                      cone_lane=np.zeros(len(cones), dtype=int),
+                      cone_side=np.zeros(len(cones), dtype=int),
+                      length=float(np.ptp(cones[:, 0])))
 
 
 def footprint_outline(x: float, y: float, yaw: float, footprint: tuple[float, float, float]
