@@ -230,7 +230,7 @@ def _plot_closest_approach(ax, ds, cones: np.ndarray, footprint) -> None:
     half = max(3.0 * abs(clearance), 0.1)  # the gap spans a third of the window
     inset.set_xlim(middle[0] - half, middle[0] + half)
     inset.set_ylim(middle[1] - half, middle[1] + half)
-    inset.set_aspect("equal", adjustable="datalim")
+    inset.set_aspect("equal", adjustable="box")
     inset.set_title(f"true scale: {label}", fontsize=7, color="tab:red")
     inset.set_xlabel("x [m]", fontsize=6, labelpad=0)
     inset.set_ylabel("y [m]", fontsize=6, labelpad=0)
