@@ -321,7 +321,7 @@ def identify_case(
         if loaded.spec.identify is None or loaded.spec.data is None:
             identify(loaded)  # raises the InputError naming the missing table
         if loaded.data_path() is None:
-            typer.echo(f"skipped: data file {loaded.spec.data.file} not found", err=True)
+            typer.echo(f"skipped: {loaded.data_missing_message()}", err=True)
             raise typer.Exit(0)
         step = StepReporter("identify", loaded.spec.identify.max_evaluations, quiet)
         try:

@@ -152,8 +152,10 @@ def write_html(results: list[CaseResult], folder: Path, identification=None) -> 
     """Write folder/index.html (figures embedded; with an identification, its estimates)
     and return its path."""
     folder.mkdir(parents=True, exist_ok=True)
-    parts = ["<!doctype html><html><head><meta charset='utf-8'><title>vehdyn validation"
-             f"</title><style>{STYLE}</style></head><body><h1>vehdyn validation</h1>",
+    title = "vehdyn validation" if identification is None else \
+        f"vehdyn identification: {html.escape(identification.case)}"
+    parts = ["<!doctype html><html><head><meta charset='utf-8'><title>"
+             f"{title}</title><style>{STYLE}</style></head><body><h1>{title}</h1>",
              _summary_html(results)]
     if identification is not None:
         parts += _estimates_html(identification)
