@@ -9,13 +9,13 @@ from pydantic import Field
 
 from . import resources
 from .components.aero import WindSpec
-from .config import Strict, apply_overrides, read_toml, validate
+from .config import COMMAND_LINE, Strict, apply_overrides, read_toml, validate
 from .core.solver import SolverParameters
 from .driver.spec import DriverSpec
 from .errors import InputError
 from .road.surface import CosineBumpRoad, FlatRoad, MuSplitRoad, TrapezoidBumpRoad
 from .tire.params import load_tire
-from .units import Acceleration, Length, Speed
+from .units import Acceleration, Length, Real, Speed
 from .vehicles.car_params import CarParameters
 
 
@@ -28,9 +28,9 @@ class RoadSpec(Strict):
     shape: Literal["cosine", "trapezoid"] = "cosine"
     ramp: Annotated[Length, Field(gt=0.0)] = 0.1
     """ramp length of a trapezoid obstacle [m]"""
-    mu: Annotated[float, Field(gt=0.0)] = 1.0
+    mu: Annotated[Real, Field(gt=0.0)] = 1.0
     """friction coefficient of the (left) surface [-]"""
-    mu_right: Annotated[float, Field(gt=0.0)] = 0.05
+    mu_right: Annotated[Real, Field(gt=0.0)] = 0.05
     split_y: Length = 0.0
     x_start: Length = 0.0
     """where the split or the bump starts [m]"""
@@ -81,14 +81,16 @@ def load_car_model(name_or_path: str | Path, overrides: list[str] | None = None,
     """Validated car parameters from a built-in name or a TOML path.
 
     Args:
-        overrides: 'key=value' changes to the model
-        command_line: those of the overrides given on the command line (errors name them);
-            default: all of them
+        overrides: 'key=value' changes to the model from a file (a scenario's
+            model_overrides; errors name the model file)
+        command_line: changes given on the command line, applied after them (errors name
+            the command line and the key with its 'model.' prefix)
     """
     path = resources.resolve_model(name_or_path, base)
     data = apply_overrides(read_toml(path), overrides or [], str(path))
+    data = apply_overrides(data, command_line or [], COMMAND_LINE)
     params = validate(CarParameters, data, str(path), prefix="model.",
-                      overrides=overrides if command_line is None else command_line)
+                      overrides=command_line)
     for key in ("front_wheels", "rear_wheels"):  # fail at load, naming the key
         try:
             load_tire(getattr(params, key).tire)
@@ -100,17 +102,16 @@ def load_car_model(name_or_path: str | Path, overrides: list[str] | None = None,
 def load_car_scenario(path: Path, scen_over: list[str], model_over: list[str]
                       ) -> tuple[CarScenario, CarParameters]:
     """Scenario and car parameters, overrides applied."""
-    data = apply_overrides(read_toml(path), scen_over, str(path))
+    data = apply_overrides(read_toml(path), scen_over, COMMAND_LINE)
     scenario = validate(CarScenario, data, str(path), base=path.parent, overrides=scen_over)
-    overrides = [*scenario.model_overrides, *model_over]
     model_path = resources.model_of_scenario(scenario.model, path)
-    return scenario, load_car_model(model_path, overrides, base=path.parent,
+    return scenario, load_car_model(model_path, scenario.model_overrides, base=path.parent,
                                     command_line=model_over)
 
 
 def car_at_rest(model: str, scen_over: list[str], model_over: list[str]
                 ) -> tuple[CarScenario, CarParameters]:
     """A scenario holding a car at rest on a flat road (for info and dae)."""
-    params = load_car_model(model, model_over)
-    data = apply_overrides({"name": "at_rest", "model": model}, scen_over, "<command line>")
-    return validate(CarScenario, data, "<command line>"), params
+    params = load_car_model(model, command_line=model_over)
+    data = apply_overrides({"name": "at_rest", "model": model}, scen_over, COMMAND_LINE)
+    return validate(CarScenario, data, COMMAND_LINE), params

@@ -15,6 +15,7 @@ from typing import Any, TypeVar
 from pydantic import BaseModel, ConfigDict, ValidationError
 
 from .errors import InputError, did_you_mean
+from .paths import is_dir, is_file
 
 M = TypeVar("M", bound=BaseModel)
 
@@ -22,36 +23,54 @@ M = TypeVar("M", bound=BaseModel)
 class Strict(BaseModel):
     """Base of every schema: frozen, unknown keys rejected."""
 
-    # attribute docstrings become field descriptions (listed by `vehdyn keys`)
-    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False,
+    # strict: no lax coercions ("yes" or 1 for true, true for 1.0, "3" for 3); quantities
+    # convert their unit strings before validation. Attribute docstrings become field
+    # descriptions (listed by `vehdyn keys`)
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False, strict=True,
                               use_attribute_docstrings=True)
 
 
 def read_toml(path: Path) -> dict[str, Any]:
-    """The TOML file at path as a dict; InputError when missing or malformed."""
+    """The TOML file at path as a dict; InputError when missing, unreadable or malformed."""
     path = Path(path)
-    if not path.is_file():
+    if is_dir(path):
+        raise InputError("is a folder, expected a TOML file", source=str(path))
+    if not is_file(path):
         raise InputError("file not found", source=str(path))
     try:
-        return tomllib.loads(path.read_text(encoding="utf-8"))
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"cannot read the file ({_reason(exc)})", source=str(path)) from None
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
         raise InputError(f"not valid TOML ({exc})", source=str(path)) from None
+    except (RecursionError, ValueError):  # arrays nested too deep, integers of >4300 digits
+        raise InputError("not valid TOML (nested too deep or a number too long)",
+                         source=str(path)) from None
+
+
+def _reason(exc: BaseException) -> str:
+    return getattr(exc, "strerror", None) or type(exc).__name__
 
 
 def _parse_value(text: str) -> Any:
     """A --set value: a TOML/Python literal when it parses as one, else the plain string."""
     try:
         return tomllib.loads(f"v = {text}")["v"]
-    except tomllib.TOMLDecodeError:
+    except (tomllib.TOMLDecodeError, RecursionError, ValueError):
         pass
     try:
         return ast.literal_eval(text)
-    except (ValueError, SyntaxError):
+    except (ValueError, SyntaxError, TypeError, RecursionError, MemoryError):
         return text
 
 
 def apply_overrides(data: dict[str, Any], overrides: list[str], source: str) -> dict[str, Any]:
     """Copy of data with 'key.path=value' overrides applied (new keys are created, then validated).
+
+    A part of the path names a table's key, a list element by index ('0', '-1') or, in a list
+    of tables, the table whose `name` it is ('axles.front.track').
 
     Args:
         data: nested dict read from a file
@@ -62,42 +81,49 @@ def apply_overrides(data: dict[str, Any], overrides: list[str], source: str) -> 
     for item in overrides:
         key, sep, text = item.partition("=")
         key = key.strip()
-        if not sep or not key:
-            raise InputError(f"expected key.path=value, got {item!r}", source=source)
-        node = out
         parts = key.split(".")
-        for part in parts[:-1]:
-            node = _child(node, part, source)
-        _set(node, parts[-1], _parse_value(text.strip()), source)
+        if not sep or not key or not all(p.strip() for p in parts):
+            raise InputError(f"expected key.path=value, got {_short_repr(item) or 'a table'}",
+                             source=source)
+        node = out
+        for depth, part in enumerate(parts[:-1]):
+            node = _child(node, part, source, ".".join(parts[:depth + 1]))
+        _set(node, parts[-1], _parse_value(text.strip()), source, key)
     return out
 
 
-def _child(node: Any, part: str, source: str) -> Any:
+def _child(node: Any, part: str, source: str, key: str) -> Any:
     """The sub-table (created when missing) or list element named by part."""
     if isinstance(node, list):
-        return node[_index(node, part, source)]
-    nxt = node.setdefault(part, {})
+        nxt = node[_index(node, part, source, key)]
+    else:
+        nxt = node.setdefault(part, {})
     if not isinstance(nxt, dict | list):
-        raise InputError("is not a table, cannot set a sub-key", source=source, key=part)
+        raise InputError("is a value, not a table: it has no sub-keys", source=source, key=key)
     return nxt
 
 
-def _set(node: Any, part: str, value: Any, source: str) -> None:
+def _set(node: Any, part: str, value: Any, source: str, key: str) -> None:
     if isinstance(node, list):
-        node[_index(node, part, source)] = value
+        node[_index(node, part, source, key)] = value
     else:
         node[part] = value
 
 
-def _index(node: list, part: str, source: str) -> int:
-    """A list index from a key part ('0', '-1'), InputError when out of range."""
+def _index(node: list, part: str, source: str, key: str) -> int:
+    """A list index from a key part: an index ('0', '-1') or the `name` of a table in the
+    list; InputError when there is none."""
+    names = [e.get("name") for e in node if isinstance(e, dict)]
+    if part in names:
+        return names.index(part)
     try:
         i = int(part)
         node[i]  # noqa: B018 - range check
         return i
     except (ValueError, IndexError):
-        raise InputError(f"no element {part!r} in a list of {len(node)}", source=source,
-                         key=part) from None
+        named = f" (names: {', '.join(map(str, names))})" if any(names) else ""
+        raise InputError(f"no element {_short_repr(part)} in a list of {len(node)}{named}",
+                         source=source, key=key) from None
 
 
 def _deep_copy(d: Any) -> Any:
@@ -121,7 +147,10 @@ def validate(schema: type[M], data: dict[str, Any], source: str,
     try:
         return schema.model_validate(data, context={"base": base})
     except ValidationError as exc:
-        raise _input_error(schema, exc.errors()[0], source, overrides or [], prefix) from None
+        errors = exc.errors()
+        # a misspelled key shows up as an unknown key and as a missing one: name the typo
+        first = next((e for e in errors if e["type"] == "extra_forbidden"), errors[0])
+        raise _input_error(schema, first, source, overrides or [], prefix) from None
 
 
 _ECHO_LIMIT = 60  # longest input repr quoted in an error line [characters]

@@ -22,10 +22,10 @@ from typing import Any
 import typer
 from typer.core import TyperGroup
 
+from .config import COMMAND_LINE
 from .errors import InputError, SimulationError
 
 EXIT_FAILED, EXIT_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 1, 2, 3, 130
-COMMAND_LINE = "<command line>"
 
 
 def fail(message: str, code: int) -> typer.Exit:

@@ -22,8 +22,11 @@ class InputError(Exception):
         super().__init__(self.one_line())
 
     def one_line(self) -> str:
-        where = ": ".join(p for p in (self.source, self.key) if p)
-        return f"{where}: {self.message}" if where else self.message
+        """'source: key: message' on one line (line breaks in any part shown as \\n, a very
+        long key or source shortened)."""
+        where = ": ".join(_clip(p, 160) for p in (self.source, self.key) if p)
+        text = f"{where}: {self.message}" if where else self.message
+        return text.replace("\r", "\\r").replace("\n", "\\n")
 
 
 class SimulationError(Exception):
@@ -43,6 +46,10 @@ class SimulationError(Exception):
         what = "interrupted" if interrupted else "solver failed"
         super().__init__(f"{what} at t = {time:.4g} s: {message}" if message else
                          f"{what} at t = {time:.4g} s")
+
+
+def _clip(text: str, limit: int) -> str:
+    return text if len(text) <= limit else text[:limit - 3] + "..."
 
 
 def did_you_mean(word: Any, candidates: list[str]) -> str:

@@ -13,7 +13,7 @@ from typing import Annotated, Literal
 from pydantic import Field, model_validator
 
 from . import resources
-from .config import Strict, apply_overrides, read_toml, validate
+from .config import COMMAND_LINE, Strict, apply_overrides, read_toml, validate
 from .core.solver import SolverParameters
 from .errors import InputError
 from .road import profile
@@ -117,7 +117,7 @@ def load_model(name_or_path: str | Path, overrides: list[str] | None = None,
                base: Path | None = None) -> TrackedVehicleParameters:
     """Validated vehicle parameters from a built-in name or a TOML path."""
     path = resources.resolve_model(name_or_path, base)
-    data = apply_overrides(read_toml(path), overrides or [], str(path))
+    data = apply_overrides(read_toml(path), overrides or [], COMMAND_LINE)
     return validate(TrackedVehicleParameters, data, str(path), overrides=overrides,
                     prefix="model.")
 
@@ -127,7 +127,7 @@ def load_scenario(name_or_path: str | Path, overrides: list[str] | None = None
     """Scenario and its vehicle parameters, with 'key=value' overrides applied."""
     scen_over, model_over = split_overrides(overrides or [])
     path = resources.resolve_scenario(name_or_path)
-    data = apply_overrides(read_toml(path), scen_over, str(path))
+    data = apply_overrides(read_toml(path), scen_over, COMMAND_LINE)
     scenario = validate(TrackedScenario, data, str(path), overrides=scen_over)
     model = load_model(resources.model_of_scenario(scenario.model, path), model_over)
     missing = [p for p in scenario.points if p not in model.points]
@@ -149,5 +149,5 @@ def scenario_at_rest(model: str, overrides: list[str] | None = None
     params = load_model(model, model_over)
     data = apply_overrides({"name": "at_rest", "model": model, "points": [],
                             "speed_control": {"speed": 0.0, "enabled": False}},
-                           scen_over, "<command line>")
-    return validate(TrackedScenario, data, "<command line>"), params
+                           scen_over, COMMAND_LINE)
+    return validate(TrackedScenario, data, COMMAND_LINE), params

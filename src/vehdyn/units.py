@@ -70,35 +70,83 @@ def to_si(value: object, kind: str) -> float:
     if isinstance(q, int | float):
         return _finite(q)
     if q.dimensionality != _dimensionality(kind):
-        raise ValueError(f"{value!r} is not {_with_article(kind.replace('_', ' '))} "
+        raise ValueError(f"{quote(value)} is not {_with_article(kind.replace('_', ' '))} "
                          f"(expected e.g. '{want}')")
     try:
         return _finite(q.to(want).magnitude)
     except OverflowError:
-        raise ValueError(f"{value!r} is too large for a float") from None
+        raise ValueError(f"{quote(value)} is too large for a float") from None
 
 
 _DECIMAL_COMMA = re.compile(r"\d,\d")
+_NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+_LEADING_NUMBER = re.compile(rf"\s*{_NUMBER}(?:\s*\*\*\s*{_NUMBER})?")
+_UNIT_TOKEN = re.compile(r"\s+|\*\*|[*/^()]|\d+(?:\.\d+)?|[^\W\d]\w*|[°%]|.")
 
 
 def parse_quantity(text: str):
-    """A pint quantity (or a plain number) from a string such as '470 mm'.
+    """A pint quantity (or a plain number) from a string such as '470 mm': one number, then
+    a unit expression of names, '*', '/', '^' or '**' with a number exponent and parentheses.
 
     Raises:
-        ValueError: a decimal comma ('1,5 m' is ambiguous: pint would read 15 m), an
-            unparsable string, or a number too large for a float
+        ValueError: a decimal comma ('1,5 m' is ambiguous: pint would read 15 m), a second
+            number ('80 km/h 5' would be 400 km/h), a unit without a number, other
+            characters, or a number too large for a float
     """
     if _DECIMAL_COMMA.search(text):
-        raise ValueError(f"{text!r} has a comma in a number: write a decimal point and no "
+        raise ValueError(f"{quote(text)} has a comma in a number: write a decimal point and no "
                          "thousands separator")
     if not text.strip():
         raise ValueError("expected a number or a quantity, got an empty string")
+    leading = _LEADING_NUMBER.match(text)
+    if leading is None:
+        raise ValueError(f"{quote(text)} does not start with a number")
+    check_unit_text(text[leading.end():], text)
     try:
         return _REGISTRY.Quantity(text)
     except OverflowError:
-        raise ValueError(f"{text!r} is too large for a float") from None
+        raise ValueError(f"{quote(text)} is too large for a float") from None
     except Exception as exc:  # pint raises several unrelated types for bad strings
-        raise ValueError(f"cannot read {text!r} as a quantity") from exc
+        raise ValueError(f"cannot read {quote(text)} as a quantity") from exc
+
+
+def check_unit_text(unit: str, text: str | None = None) -> None:
+    """ValueError unless `unit` is a unit expression: names joined by '*', '/', spaces, with
+    '^' or '**' and a number for powers, and parentheses ('' is allowed: no unit; a leading
+    '1/' too, as in '1/s'). text: the whole input, for the message."""
+    tokens = [t for t in _UNIT_TOKEN.findall(unit) if not t.isspace()]
+    what = quote(text if text is not None else unit)
+    if tokens[:2] == ["1", "/"]:
+        tokens = tokens[2:]
+        if not tokens:
+            raise ValueError(f"{what}: the unit is incomplete")
+    depth, expect_factor, i = 0, True, 0
+    while i < len(tokens):
+        tok = tokens[i]
+        if tok == "(" and expect_factor:
+            depth += 1
+        elif tok == ")" and not expect_factor and depth > 0:
+            depth -= 1
+        elif expect_factor and (tok[0].isalpha() or tok in "°%" or tok[0] == "_"):
+            expect_factor = False
+        elif not expect_factor and tok in ("*", "/"):
+            expect_factor = True
+        elif not expect_factor and tok in ("^", "**"):
+            exponent = tokens[i + 1:i + 3]
+            if exponent[:1] == ["-"] and len(exponent) == 2 and exponent[1][0].isdigit():
+                i += 1
+            elif not (exponent and exponent[0][0].isdigit()):
+                raise ValueError(f"{what}: a power needs a number after {tok!r}")
+            i += 1
+        elif not expect_factor and (tok[0].isalpha() or tok in "°%"):
+            pass  # names side by side multiply ('N m')
+        elif tok[0].isdigit():
+            raise ValueError(f"{what} has more than one number (write one number and a unit)")
+        else:
+            raise ValueError(f"{what}: unexpected {tok!r} in the unit")
+        i += 1
+    if expect_factor and tokens or depth:
+        raise ValueError(f"{what}: the unit is incomplete")
 
 
 def _unit(unit: str):
@@ -128,18 +176,31 @@ def same_dimension(unit_a: str, unit_b: str) -> bool:
     return _unit(unit_a).dimensionality == _unit(unit_b).dimensionality
 
 
+def quote(value: object, limit: int = 40) -> str:
+    """repr of an input for an error message, shortened to about `limit` characters."""
+    text = repr(value)
+    return text if len(text) <= limit else f"{text[:limit - 12]}...({len(text)} chars)"
+
+
 def _with_article(noun: str) -> str:
     return f"{'an' if noun[:1] in 'aeiou' else 'a'} {noun}"
 
 
+MAX_MAGNITUDE = 1e15
+"""largest magnitude of an input quantity in SI units: beyond it a value is a typo (the
+stiffest element of a vehicle model is about 1e10 N/m), and it would overflow the physics"""
+
+
 def _finite(x) -> float:
-    """x as a float, ValueError when it is too large or not finite."""
+    """x as a float, ValueError when it is not finite or beyond MAX_MAGNITUDE."""
     try:
         f = float(x)
     except OverflowError:
         raise ValueError("the number is too large for a float") from None
     if not math.isfinite(f):
         raise ValueError("expected a finite number")
+    if abs(f) > MAX_MAGNITUDE:
+        raise ValueError(f"{f:.3g} is beyond {MAX_MAGNITUDE:.0e} in SI units (a typo?)")
     return f
 
 
@@ -152,6 +213,17 @@ class SIUnit:
     @property
     def unit(self) -> str:
         return SI_UNITS[self.kind]
+
+
+def _real(value: object) -> float:
+    """A plain number of a schema: finite, within MAX_MAGNITUDE, not a bool or a string."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ValueError("expected a number")
+    return _finite(value)
+
+
+Real = Annotated[float, BeforeValidator(_real)]
+"""a plain number in a schema (a ratio, a gain, a coefficient) [-]"""
 
 
 def Quantity(kind: str):

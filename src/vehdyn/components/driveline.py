@@ -31,20 +31,26 @@ from bisect import bisect_right
 from operator import itemgetter
 from typing import Annotated, Literal
 
-from pydantic import Field, model_validator
+from pydantic import BeforeValidator, Field, model_validator
 
 from ..config import Strict
 from ..units import AngularSpeed, Dimensionless, Time, Torque
 
 _SPEED = itemgetter(0)
 
-CurveRow = tuple[Annotated[AngularSpeed, Field(ge=0.0)], Annotated[Torque, Field(ge=0.0)]]
+def _as_tuple(value):
+    """TOML arrays are lists; the strict schema's tuples take them as tuples."""
+    return tuple(value) if isinstance(value, list) else value
+
+
+CurveRow = Annotated[tuple[Annotated[AngularSpeed, Field(ge=0.0)],
+                           Annotated[Torque, Field(ge=0.0)]], BeforeValidator(_as_tuple)]
 
 
 class EngineParameters(Strict):
     """Full-load curve and dynamics of the engine."""
 
-    torque_curve: Annotated[tuple[CurveRow, ...], Field(min_length=2)]
+    torque_curve: Annotated[tuple[CurveRow, ...], Field(min_length=2), BeforeValidator(_as_tuple)]
     """rows [engine speed [rad/s], full-load torque [N*m]], speeds strictly increasing"""
     drag_torque: Annotated[Torque, Field(ge=0.0)] = 0.0
     """engine braking torque at zero throttle [N*m]"""

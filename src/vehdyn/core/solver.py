@@ -19,7 +19,7 @@ import exudyn as exu
 from pydantic import Field, model_validator
 
 from ..config import Strict
-from ..units import Speed, Time
+from ..units import Real, Speed, Time
 from .exudyn_output import quiet_exudyn
 
 
@@ -85,9 +85,9 @@ class SolverParameters(Strict):
     """fixed time step [s]"""
     end_time: Annotated[Time, Field(gt=0.0)] = 10.0
     """simulated time [s]"""
-    spectral_radius: Annotated[float, Field(ge=0.0, le=1.0)] = 0.8
+    spectral_radius: Annotated[Real, Field(ge=0.0, le=1.0)] = 0.8
     """numerical damping of generalized-alpha at infinite frequency (1 = none) [-]"""
-    relative_tolerance: Annotated[float, Field(gt=0.0, lt=1.0)] = 1e-4
+    relative_tolerance: Annotated[Real, Field(gt=0.0, lt=1.0)] = 1e-4
     """Newton relative tolerance [-]"""
     static_equilibrium: bool = True
     """solve for static equilibrium before the dynamic run"""

@@ -14,7 +14,7 @@ import numpy as np
 from pydantic import Field, PrivateAttr, ValidationInfo, model_validator
 
 from ..config import Strict
-from ..units import Length
+from ..units import Length, Real
 from .course_line import plan_line
 from .iso_tracks import ConeCourse, iso3888_1, iso3888_2
 from .table import read_columns, unit_factor
@@ -116,7 +116,7 @@ class PathSpec(Strict):
     """lateral position of a straight path [m]"""
     radius: Length = 100.0
     """of a circle, positive to the left [m]"""
-    laps: Annotated[float, Field(gt=0.0)] = 3.0
+    laps: Annotated[Real, Field(gt=0.0)] = 3.0
     course_start: Annotated[Length, Field(ge=0.0)] = 40.0
     """distance from the start to the entry gate of an ISO course [m]"""
     vehicle_width: Annotated[Length, Field(gt=0.0)] | None = None

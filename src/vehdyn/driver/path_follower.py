@@ -20,7 +20,7 @@ import numpy as np
 from pydantic import Field
 
 from ..config import Strict
-from ..units import Angle, AngularSpeed, Length, Speed, Time
+from ..units import Angle, AngularSpeed, Length, Real, Speed, Time
 from .inputs import VehicleState
 from .path import PathSpec, ReferencePath
 from .single_track import SingleTrack
@@ -38,11 +38,11 @@ class PathFollowing(Strict):
     """'preview': optimal preview (MacAdam) on the driver's single-track model of the car, the
     wheel angle that best matches the path over the preview window; 'pure_pursuit': the arc
     to one aim point"""
-    gain: Annotated[float, Field(gt=0.0)] = 1.0
+    gain: Annotated[Real, Field(gt=0.0)] = 1.0
     """multiplies the steering angle (pure pursuit) or its correction (preview) [-]"""
     preview_points: Annotated[int, Field(ge=1, le=50)] = 10
     """preview law: points over the preview window [-]"""
-    understeer_gradient: float | None = None
+    understeer_gradient: Real | None = None
     """preview law: the driver's idea of d(road-wheel angle)/d(a_y) [rad/(m/s^2)]; None =
     the single-track model from the tyres' cornering stiffness"""
     prediction_time: Annotated[Time, Field(ge=0.0)] = 0.15
@@ -51,7 +51,7 @@ class PathFollowing(Strict):
     characteristic_speed: Annotated[Speed, Field(gt=0.0)] = 25.0
     """the driver's idea of the car's understeer: steer per curvature grows with
     1 + (v / v_ch)^2 [m/s]"""
-    steering_ratio: Annotated[float, Field(gt=0.0)] = 16.0
+    steering_ratio: Annotated[Real, Field(gt=0.0)] = 16.0
     """the driver's idea of the steering-wheel per road-wheel angle [-]"""
     reaction_delay: Annotated[Time, Field(ge=0.0)] = 0.1
     """from seeing the state to the steering wheel moving [s]"""

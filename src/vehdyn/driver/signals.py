@@ -19,7 +19,7 @@ from typing import Annotated, ClassVar, Literal
 from pydantic import Field, ValidationInfo, model_validator
 
 from ..config import Strict
-from ..units import Angle, Dimensionless, Frequency, Speed, Time, Torque
+from ..units import Angle, Dimensionless, Frequency, Real, Speed, Time, Torque
 from .table import TableSpec
 
 Shape = Literal["constant", "step", "ramp", "sine", "sine_dwell", "table"]
@@ -63,7 +63,7 @@ class AngleSignal(Strict):
     """rise time of a step, time per amplitude of a ramp [s]"""
     frequency: Annotated[Frequency, Field(gt=0.0)] = 0.7
     """of 'sine' and 'sine_dwell' [Hz]"""
-    periods: Annotated[float, Field(gt=0.0)] = 1.0
+    periods: Annotated[Real, Field(gt=0.0)] = 1.0
     """number of periods of a 'sine' [-]"""
     dwell: Annotated[Time, Field(ge=0.0)] = 0.5
     """hold time at the negative peak of 'sine_dwell' [s]"""

@@ -14,7 +14,7 @@ import pandas as pd
 from pydantic import PrivateAttr
 
 from ..config import Strict
-from ..units import _REGISTRY, SI_UNITS
+from ..units import _REGISTRY, SI_UNITS, Real
 
 
 class TableSpec(Strict):
@@ -30,11 +30,11 @@ class TableSpec(Strict):
     time_unit: str = "s"
     time_from_first_row: bool = False
     """count time from the first row (for clock times such as UNIX seconds)"""
-    time_offset: float = 0.0
+    time_offset: Real = 0.0
     """added to the table's time after the unit conversion [s]"""
-    scale: float = 1.0
+    scale: Real = 1.0
     """sign and gain applied after the unit conversion, e.g. -1 for right-positive data [-]"""
-    offset: float = 0.0
+    offset: Real = 0.0
     """subtracted from the column before scaling, in the column's unit (sensor zero)"""
     full_scale: str | None = None
     """for pedals: the column value that means a fully pressed pedal, e.g. '120 bar'"""

@@ -29,7 +29,7 @@ import numpy as np
 from pydantic import Field, model_validator
 
 from ..config import Strict
-from ..units import Length
+from ..units import Length, Real
 from . import profile
 from .profile import GroundProfile
 
@@ -122,7 +122,7 @@ class ObstacleSpec(Strict):
 class FrictionZone(Strict):
     """A rectangle of the road with its own friction coefficient (later zones win)."""
 
-    mu: Annotated[float, Field(gt=0.0)]
+    mu: Annotated[Real, Field(gt=0.0)]
     """friction coefficient inside the zone [-]"""
     x_min: Length = -_FAR
     x_max: Length = _FAR
@@ -135,7 +135,7 @@ class FrictionZone(Strict):
 class RoadSpec(Strict):
     """The road under the vehicle: base friction, obstacles and friction zones."""
 
-    mu: Annotated[float, Field(gt=0.0)] = 1.0
+    mu: Annotated[Real, Field(gt=0.0)] = 1.0
     """friction coefficient of the road outside the zones [-]"""
     obstacles: list[ObstacleSpec] = []
     friction: list[FrictionZone] = []

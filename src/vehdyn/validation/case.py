@@ -15,7 +15,7 @@ from pydantic import Field, model_validator
 from .. import resources
 from ..config import Strict, read_toml, validate
 from ..errors import InputError
-from ..units import Time
+from ..units import Real, Time
 
 DATA_ENV = "VEHDYN_VALIDATION_DATA"
 """environment variable: a folder searched for data files not found next to their case"""
@@ -71,13 +71,13 @@ class DataSpec(Strict):
 class Criteria(Strict):
     """Acceptance criteria of one comparison (all given ones must hold)."""
 
-    min_rating: Annotated[float, Field(ge=0.0, le=1.0)] | None = None
+    min_rating: Annotated[Real, Field(ge=0.0, le=1.0)] | None = None
     """ISO/TS 18571 overall rating at least [-]"""
-    max_nrmse: Annotated[float, Field(gt=0.0)] | None = None
+    max_nrmse: Annotated[Real, Field(gt=0.0)] | None = None
     """RMS error over the measured range at most [-]"""
-    max_peak_error: Annotated[float, Field(gt=0.0)] | None = None
+    max_peak_error: Annotated[Real, Field(gt=0.0)] | None = None
     """relative error of the peak value at most [-]"""
-    min_correlation: Annotated[float, Field(ge=-1.0, le=1.0)] | None = None
+    min_correlation: Annotated[Real, Field(ge=-1.0, le=1.0)] | None = None
 
 
 class Comparison(Strict):
@@ -142,8 +142,8 @@ class Check(Strict):
     quantity: str
     expected: str | float
     """a quantity name or a value in the quantity's SI unit"""
-    rel_tol: Annotated[float, Field(ge=0.0)] = 0.0
-    abs_tol: Annotated[float, Field(ge=0.0)] = 0.0
+    rel_tol: Annotated[Real, Field(ge=0.0)] = 0.0
+    abs_tol: Annotated[Real, Field(ge=0.0)] = 0.0
     source: str = ""
     """where the expectation comes from"""
 

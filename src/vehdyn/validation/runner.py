@@ -108,7 +108,7 @@ def simulate(case: Case, data_file: Path | None, extra: list[str] | None = None)
         brake["table"]["full_scale"] = r.brake_full_scale
         driver["brake"] = brake
     scenario = validate(CarScenario, data, str(path), base=path.parent)
-    params = load_car_model(scenario.model, [*scenario.model_overrides, *model_over],
+    params = load_car_model(scenario.model, scenario.model_overrides, command_line=model_over,
                             base=path.parent)
     return CarSimulation(scenario, params).run()
 

@@ -22,6 +22,7 @@ from ..units import (
     Inertia,
     Length,
     Mass,
+    Real,
     Stiffness,
     Time,
     TorsionalDamping,
@@ -178,7 +179,7 @@ class SteeringParameters(Strict):
     shaft_damping: Annotated[TorsionalDamping, NonNegative] = 2.0
     rack_damping: Annotated[Damping, NonNegative] = 500.0
     """viscous friction of the rack in its housing [N*s/m]"""
-    power_assist_gain: Annotated[float, NonNegative] = 0.0
+    power_assist_gain: Annotated[Real, NonNegative] = 0.0
     """assist torque at the pinion per shaft torque [-] (0: manual steering)"""
 
 
