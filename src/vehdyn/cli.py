@@ -14,6 +14,7 @@ from typing import Annotated
 import typer
 
 from . import __version__, resources
+from .config import read_toml
 from .console import (
     EXIT_FAILED,
     OneLineErrors,
@@ -27,7 +28,8 @@ from .console import (
     writable_folder,
     writable_output,
 )
-from .errors import SimulationError
+from .errors import InputError, SimulationError
+from .paths import is_file
 
 
 def _show_version(value: bool) -> None:
@@ -68,7 +70,7 @@ def run(scenario: Annotated[str, typer.Argument(help="built-in scenario name or 
     """Run a scenario: summary with wall time, real-time factor and KPIs on stdout."""
     from .simulations import open_scenario
 
-    with user_errors():
+    with user_errors(), stdout_kept_for(as_json):
         writable_output(out, (".nc", ".csv"), "--out")
         writable_output(plot, (".png",), "--plot")
         sim = open_scenario(scenario, set_ or [])
@@ -82,7 +84,8 @@ def run(scenario: Annotated[str, typer.Argument(help="built-in scenario name or 
         finally:
             close_planning()
             close()
-    problems = _write(result, out, plot, sim.scenario.name)
+    with stdout_kept_for(as_json):
+        problems = _write(result, out, plot, sim.scenario.name)
     _print_summary(result.summary(), as_json, sim.scenario.name)
     if problems:
         for line in problems:
@@ -170,15 +173,19 @@ def _simulation_for(name: str, overrides: list[str]):
     return open_scenario(name, overrides)
 
 
+SCENARIO_KEYS = {"model", "solver", "driver", "speed_control", "road", "ground", "wind",
+                 "initial_speed", "model_overrides"}
+"""keys only a scenario file has: a file with any of them is read as a scenario"""
+
+
 def _is_model_file(name: str) -> bool:
-    path = Path(name)
-    if not path.is_file():
+    """Whether name is a TOML file of a vehicle model rather than of a scenario (a file that
+    cannot be read is left to the scenario loader to report)."""
+    if not is_file(name):
         return False
     try:
-        import tomllib
-
-        return "model" not in tomllib.loads(path.read_text(encoding="utf-8"))
-    except (OSError, ValueError):
+        return not SCENARIO_KEYS & read_toml(Path(name)).keys()
+    except InputError:
         return False
 
 

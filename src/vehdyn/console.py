@@ -9,6 +9,7 @@ written to a log file, never to the terminal), 130 interrupted (Ctrl-C).
 from __future__ import annotations
 
 import json
+import logging
 import math
 import sys
 import tempfile
@@ -24,6 +25,7 @@ from typer.core import TyperGroup
 
 from .config import COMMAND_LINE
 from .errors import InputError, SimulationError
+from .paths import exists, is_dir
 
 EXIT_FAILED, EXIT_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 1, 2, 3, 130
 
@@ -58,6 +60,7 @@ class OneLineErrors(TyperGroup):
 
     def main(self, *args: Any, standalone_mode: bool = True, **kwargs: Any) -> Any:
         click_error = _click_exception_type()
+        _warnings_to_log()
         try:
             code = super().main(*args, standalone_mode=False, **kwargs)
         except click_error as exc:
@@ -82,6 +85,16 @@ class OneLineErrors(TyperGroup):
         if not standalone_mode:
             return code
         sys.exit(code)
+
+
+def _warnings_to_log() -> None:
+    """Python warnings (numpy's overflow in an extreme model, deprecations) go to the
+    'py.warnings' logger, not as multi-line text onto the terminal between result lines."""
+    logging.captureWarnings(True)
+    log = logging.getLogger("py.warnings")
+    if not log.handlers:
+        log.addHandler(logging.NullHandler())
+    log.propagate = False
 
 
 def _first_line(exc: BaseException) -> str:
@@ -120,11 +133,11 @@ def writable_output(path: Path | None, suffixes: tuple[str, ...], option: str) -
     if path.suffix not in suffixes:
         raise InputError(f"expected a file ending in {' or '.join(suffixes)}",
                          source=COMMAND_LINE, key=option)
-    if path.is_dir():
+    if is_dir(path):
         raise InputError(f"{path} is a folder, expected a file", source=COMMAND_LINE,
                          key=option)
     writable_folder(path.parent, option)
-    if path.exists() and not _can_append(path):
+    if exists(path) and not _can_append(path):
         raise InputError(f"cannot write {path} (read-only)", source=COMMAND_LINE, key=option)
 
 
@@ -133,8 +146,8 @@ def writable_folder(folder: Path | None, option: str) -> None:
     created when missing)."""
     if folder is None:
         return
-    existing = next(p for p in (folder, *folder.parents) if p.exists())
-    if not existing.is_dir():
+    existing = next((p for p in (folder, *folder.parents) if exists(p)), Path("/"))
+    if not is_dir(existing):
         raise InputError(f"cannot write in {folder}: {existing} is a file, not a folder",
                          source=COMMAND_LINE, key=option)
     try:

@@ -7,6 +7,7 @@ import tomllib
 from pathlib import Path
 
 from .errors import InputError, did_you_mean
+from .paths import is_dir, is_file
 
 _PACKAGE_DATA = Path(__file__).parent / "_builtin"
 _CHECKOUT = Path(__file__).resolve().parents[2]
@@ -36,9 +37,9 @@ def _resolve(kind: str, name_or_path: str | Path, base: Path | None = None) -> P
     path = Path(text)
     candidates = [base / path] if base is not None and not path.is_absolute() else []
     for candidate in [*candidates, path]:
-        if candidate.is_file():
+        if is_file(candidate):
             return candidate
-        if candidate.is_dir():
+        if is_dir(candidate):
             raise InputError("is a folder, expected a TOML file", source=str(candidate))
     what = kind.rstrip("s").replace("models/tire", "tyre")
     hint = did_you_mean(path.stem if path.suffix == ".toml" else text, list(known))

@@ -14,7 +14,7 @@ from functools import cache
 from typing import Annotated
 
 import pint
-from pydantic import BeforeValidator
+from pydantic import AfterValidator, BeforeValidator, Field
 
 _REGISTRY = pint.UnitRegistry()
 _REGISTRY.define("rpm = revolution / minute")
@@ -251,3 +251,28 @@ AngularSpeed = Quantity("angular_speed")
 Pressure = Quantity("pressure")
 Power = Quantity("power")
 Frequency = Quantity("frequency")
+
+
+def _triangle(moments: list[float]) -> list[float]:
+    a, b, c = moments
+    if a + b < c or b + c < a or a + c < b:
+        raise ValueError(f"principal moments of inertia {a:g}, {b:g}, {c:g} kg*m^2 break the "
+                         "triangle inequality (each at most the sum of the other two): no "
+                         "rigid body has them")
+    return moments
+
+
+PrincipalInertia = Annotated[list[Annotated[Inertia, Field(gt=0.0)]],
+                             Field(min_length=3, max_length=3), AfterValidator(_triangle)]
+"""principal moments of inertia about x, y, z through the CG [kg*m^2] (a real body's)"""
+
+
+def _ordered(window: list[float]) -> list[float]:
+    if not window[0] < window[1]:
+        raise ValueError(f"expected [start, end] with start < end, got [{window[0]:g} s, "
+                         f"{window[1]:g} s]")
+    return window
+
+
+TimeWindow = Annotated[list[Time], Field(min_length=2, max_length=2), AfterValidator(_ordered)]
+"""[start, end] of a time window [s], start < end"""

@@ -101,6 +101,9 @@ class SolverParameters(Strict):
         if self.step > self.end_time:
             raise ValueError(f"step ({self.step:g} s) is larger than end_time "
                              f"({self.end_time:g} s)")
+        if self.output_period > self.end_time:
+            raise ValueError(f"output_period ({self.output_period:g} s) is larger than "
+                             f"end_time ({self.end_time:g} s)")
         if self.end_time / self.step > MAX_STEPS:
             raise ValueError(f"end_time / step = {self.end_time / self.step:.3g} "
                              f"steps, more than {MAX_STEPS:.0e}")

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
-import json
+import math
 from pathlib import Path
 from typing import Annotated
 
 import numpy as np
 import typer
 
+from ..config import COMMAND_LINE
 from ..errors import InputError
 
 app = typer.Typer(add_completion=False, no_args_is_help=True,
@@ -19,7 +20,7 @@ Combine = Annotated[str, typer.Option(help="combined slip: 'normalized' (Rill) o
 
 def _check(combination: str) -> None:
     if combination not in ("normalized", "simple"):
-        raise InputError("expected 'normalized' or 'simple'", source="<command line>",
+        raise InputError("expected 'normalized' or 'simple'", source=COMMAND_LINE,
                          key="--combination")
 
 
@@ -32,7 +33,7 @@ def evaluate(tire: Annotated[str, typer.Argument(help="built-in tyre name or TOM
              combination: Combine = "normalized",
              as_json: Annotated[bool, typer.Option("--json")] = False) -> None:
     """Fx, Fy, Mz (and the slips used) of a rolling tyre on a flat road."""
-    from ..console import user_errors
+    from ..console import json_text, user_errors
     from ..units import to_si
     from .evaluate import flat_road_forces
     from .params import load_tire
@@ -41,8 +42,15 @@ def evaluate(tire: Annotated[str, typer.Argument(help="built-in tyre name or TOM
         _check(combination)
         params = load_tire(tire)
         load = _vertical_load(fz, to_si)
+        for option, value in (("--slip-angle-deg", slip_angle_deg), ("--long-slip", long_slip),
+                              ("--mu", mu)):
+            if value is not None and not math.isfinite(value):
+                raise InputError(f"expected a finite number, got {value}", COMMAND_LINE, option)
+        if abs(slip_angle_deg) > 90.0:
+            raise InputError("expected a slip angle within +-90 deg", COMMAND_LINE,
+                             "--slip-angle-deg")
         if mu is not None and not mu > 0.0:
-            raise InputError("expected a positive friction coefficient", "<command line>", "--mu")
+            raise InputError("expected a positive friction coefficient", COMMAND_LINE, "--mu")
         f = flat_road_forces(params, load, long_slip, np.radians(slip_angle_deg), mu,
                              combination)
     out = {"tire": params.name, "fz": load, "sx": float(f.sx), "sy": float(f.sy),
@@ -52,7 +60,7 @@ def evaluate(tire: Annotated[str, typer.Argument(help="built-in tyre name or TOM
            "units": {"fz": "N", "fx": "N", "fy": "N", "mz": "N*m", "my": "N*m",
                      "slip_angle": "rad", "trail": "m"}}
     if as_json:
-        typer.echo(json.dumps(out))
+        typer.echo(json_text(out))
         return
     typer.echo(f"tyre   {params.name}   Fz = {load:.1f} N")
     typer.echo(f"slips  sx = {out['sx']:.5f}   sy = {out['sy']:.5f}   (slip angle "
@@ -67,10 +75,10 @@ def _vertical_load(text: str, to_si) -> float:
     try:
         load = to_si(_number_or_text(text), "force")
     except ValueError as exc:
-        raise InputError(str(exc), source="<command line>", key="--fz") from None
+        raise InputError(str(exc), source=COMMAND_LINE, key="--fz") from None
     if not load >= 0.0:  # also catches nan
         raise InputError(f"expected a vertical load >= 0 N (a tyre presses on the road), got "
-                         f"{text!r}", source="<command line>", key="--fz")
+                         f"{text!r}", source=COMMAND_LINE, key="--fz")
     return float(load)
 
 
@@ -86,15 +94,17 @@ def curves(tire: Annotated[str, typer.Argument(help="built-in tyre name or TOML 
            out: Annotated[Path, typer.Option(help="figure file (.png)")],
            combination: Combine = "normalized") -> None:
     """Plot Fx(sx), Fy(alpha), Mz(alpha) at 0.5, 1 and 2 FzN and the combined-slip diagram."""
-    from ..console import user_errors
+    from ..console import EXIT_FAILED, fail, user_errors, writable_output
     from .params import load_tire
     from .plots import plot_curves
 
     with user_errors():
         _check(combination)
-        if out.suffix != ".png":
-            raise InputError("expected a file ending in .png", "<command line>", "--out")
+        writable_output(out, (".png",), "--out")
         params = load_tire(tire)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    plot_curves(params, out, combination)
+    try:
+        plot_curves(params, out, combination)
+    except (OSError, ValueError) as exc:
+        raise fail(f"could not write the figure {out} ({exc})".splitlines()[0],
+                   EXIT_FAILED) from None
     typer.echo(f"wrote {out}")

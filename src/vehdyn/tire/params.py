@@ -13,6 +13,7 @@ from pydantic import Field, model_validator
 
 from ..config import Strict, apply_overrides, read_toml, validate
 from ..errors import InputError
+from ..paths import is_file
 from ..resources import builtin
 from ..units import Damping, Dimensionless, Force, Length, Speed, Stiffness
 from .dynamics import TreadParameters
@@ -132,7 +133,7 @@ def resolve_tire(name_or_path: str | Path) -> Path:
     text = str(name_or_path)
     if text in known:
         return known[text]
-    if Path(text).is_file():
+    if is_file(text):
         return Path(text)
     raise InputError(f"no such file or built-in tyre (built-in: {', '.join(known) or 'none'})",
                      source=text)

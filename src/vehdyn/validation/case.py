@@ -15,7 +15,8 @@ from pydantic import Field, model_validator
 from .. import resources
 from ..config import Strict, read_toml, validate
 from ..errors import InputError
-from ..units import Real, Time
+from ..paths import exists, is_dir, is_file
+from ..units import Real, Time, TimeWindow
 
 DATA_ENV = "VEHDYN_VALIDATION_DATA"
 """environment variable: a folder searched for data files not found next to their case"""
@@ -86,7 +87,7 @@ class Comparison(Strict):
     channel: str
     """model channel, e.g. 'chassis.yaw_rate'"""
     measured: ColumnMap
-    window: Annotated[list[Time], Field(min_length=2, max_length=2)] | None = None
+    window: TimeWindow | None = None
     """[start, end] of the comparison [s]; None = the overlap of both records"""
     criteria: Criteria = Criteria()
 
@@ -127,9 +128,9 @@ class IdentifySpec(Strict):
     """Least-squares identification: fit on the training window, score on the test window."""
 
     parameters: Annotated[list[Parameter], Field(min_length=1)]
-    train: Annotated[list[Time], Field(min_length=2, max_length=2)]
+    train: TimeWindow
     """[start, end] of the training window [s]"""
-    test: Annotated[list[Time], Field(min_length=2, max_length=2)]
+    test: TimeWindow
     """[start, end] of the held-out window [s]"""
     max_evaluations: Annotated[int, Field(ge=2)] = 40
     """simulations at most"""
@@ -236,7 +237,7 @@ def data_candidates(file: str, folder: Path) -> list[Path]:
 
 def find_data(file: str, folder: Path) -> Path | None:
     """The first existing of data_candidates(file, folder), or None."""
-    return next((c for c in data_candidates(file, folder) if c.is_file()), None)
+    return next((c for c in data_candidates(file, folder) if is_file(c)), None)
 
 
 def data_missing_message(file: str, folder: Path) -> str:
@@ -255,11 +256,11 @@ def cases_folder() -> Path:
 def load_case(name_or_path: str | Path) -> Case:
     """A case by folder path, case.toml path or shipped case name."""
     path = Path(name_or_path)
-    if not path.exists():
+    if not exists(path):
         path = cases_folder() / str(name_or_path)
-    if path.is_dir():
+    if is_dir(path):
         path = path / "case.toml"
-    if not path.is_file():
+    if not is_file(path):
         known = ", ".join(c.name for c in shipped_cases()) or "none"
         raise InputError(f"no such validation case (shipped: {known})", source=str(name_or_path))
     return Case(validate(CaseSpec, read_toml(path), str(path), base=path.parent), path.parent)

@@ -22,6 +22,7 @@ from ..units import (
     Inertia,
     Length,
     Mass,
+    PrincipalInertia,
     Real,
     Stiffness,
     Time,
@@ -32,8 +33,8 @@ from ..units import (
 Positive = Field(gt=0.0)
 NonNegative = Field(ge=0.0)
 Point = Annotated[list[Length], Field(min_length=3, max_length=3)]
-Inertia3 = Annotated[list[Annotated[Inertia, Positive]], Field(min_length=3, max_length=3)]
-Table = Annotated[list[Annotated[list[float], Field(min_length=2, max_length=2)]],
+Inertia3 = PrincipalInertia
+Table = Annotated[list[Annotated[list[Real], Field(min_length=2, max_length=2)]],
                   Field(min_length=2)]
 
 
@@ -77,6 +78,13 @@ class DamperParameters(Strict):
     """linear damping coefficient [N*s/m] (used when no table is given)"""
     table: Table | None = None
     """rows (extension velocity [m/s], force in tension [N]) in SI; rebound v > 0"""
+
+    @model_validator(mode="after")
+    def _increasing(self):
+        speeds = [row[0] for row in self.table or []]
+        if any(b <= a for a, b in zip(speeds, speeds[1:], strict=False)):
+            raise ValueError("table: velocities must be strictly increasing")
+        return self
 
 
 class AntiRollBarParameters(Strict):
@@ -210,6 +218,8 @@ class CarParameters(Strict):
             y = getattr(self, part).wheel_centre[1]
             if not y > 0.0:
                 raise ValueError(f"{part}.wheel_centre: hardpoints are for the left side (y > 0)")
+        if not self.wheelbase > 0.0:
+            raise ValueError("front.wheel_centre must lie ahead of rear.wheel_centre (x)")
         return self
 
     @property

@@ -20,6 +20,7 @@ from ..units import (
     Inertia,
     Length,
     Mass,
+    PrincipalInertia,
     Speed,
     Stiffness,
     Torque,
@@ -39,7 +40,7 @@ class HullParameters(Strict):
     """whole vehicle mass incl. road wheels, arms and tracks [kg]"""
     cg: Vector3
     """centre of gravity of the whole vehicle in the vehicle frame [m]"""
-    inertia: Annotated[list[Annotated[Inertia, Positive]], Field(min_length=3, max_length=3)]
+    inertia: PrincipalInertia
     """principal moments of inertia of the hull about its own CG: roll, pitch, yaw [kg*m^2]"""
     sprocket_axis_height: Annotated[Length, Positive]
     """height of the vehicle-frame origin above level ground at design ride height [m]"""
