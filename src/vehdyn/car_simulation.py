@@ -98,7 +98,8 @@ class CarSimulation:
         self.tires.set_static(mbs)
         mbs.SetObjectParameter(self.car.steering.angle_constraint, "activeConnector", True)
         mbs.SetObjectParameter(self.car.steering.angle_constraint, "offset", 0.0)
-        solve_static(mbs)
+        solve_static(mbs, "check the suspension hardpoints (a mechanism that cannot "
+                     "close) and the loads")
 
     def spring_extensions(self) -> dict[str, float]:
         """Spring length minus design length per corner in the current state [m]."""

@@ -155,6 +155,9 @@ def static_settings() -> exu.SimulationSettings:
     st.newton.relativeTolerance = 1e-9
     st.newton.absoluteTolerance = 1e-7
     st.newton.maxIterations = 50
+    # a load step that fails is retried at a quarter of its size: give up after about 7
+    # retries (a geometry without equilibrium otherwise searches for minutes)
+    st.minimumStepSize = 1e-4
     return ss
 
 
