@@ -76,8 +76,8 @@ class CarScenario(Strict):
 
 
 def load_car_model(name_or_path: str | Path, overrides: list[str] | None = None,
-                   base: Path | None = None,
-                   command_line: list[str] | None = None) -> CarParameters:
+                   base: Path | None = None, command_line: list[str] | None = None,
+                   overrides_source: str | None = None) -> CarParameters:
     """Validated car parameters from a built-in name or a TOML path.
 
     Args:
@@ -85,9 +85,10 @@ def load_car_model(name_or_path: str | Path, overrides: list[str] | None = None,
             model_overrides; errors name the model file)
         command_line: changes given on the command line, applied after them (errors name
             the command line and the key with its 'model.' prefix)
+        overrides_source: where `overrides` come from, for their errors (default: the model)
     """
     path = resources.resolve_model(name_or_path, base)
-    data = apply_overrides(read_toml(path), overrides or [], str(path))
+    data = apply_overrides(read_toml(path), overrides or [], overrides_source or str(path))
     data = apply_overrides(data, command_line or [], COMMAND_LINE)
     params = validate(CarParameters, data, str(path), prefix="model.",
                       overrides=command_line)
@@ -106,7 +107,8 @@ def load_car_scenario(path: Path, scen_over: list[str], model_over: list[str]
     scenario = validate(CarScenario, data, str(path), base=path.parent, overrides=scen_over)
     model_path = resources.model_of_scenario(scenario.model, path)
     return scenario, load_car_model(model_path, scenario.model_overrides, base=path.parent,
-                                    command_line=model_over)
+                                    command_line=model_over,
+                                    overrides_source=f"{path}: model_overrides")
 
 
 def car_at_rest(model: str, scen_over: list[str], model_over: list[str]
