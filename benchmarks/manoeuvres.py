@@ -20,9 +20,9 @@ import time
 
 from peer_commonroad import run_peer_step_steer
 
-from vehdyn.simulations import open_scenario
+from vehdyn.simulation import open_scenario
 
-STEP_STEER = ["initial_speed='80 km/h'", "driver.speed_control.speed='80 km/h'",
+STEP_STEER = ["initial_speed='80 km/h'", "speed_control.speed='80 km/h'",
               "driver.steering.amplitude='30 deg'", "driver.steering.start=1.0",
               "solver.end_time=3.0"]
 

@@ -27,6 +27,7 @@ import statistics
 import timeit
 
 import vehdyn
+from vehdyn.driver.inputs import DriverInputs
 
 SCENARIO = "pt91_obstacle_right"
 TOLERANCE = 0.01  # KPIs of step and half step must agree to 1 % for the step to count as fine
@@ -109,10 +110,11 @@ def profile(step: float, wall: float, simulated: float) -> dict[str, float]:
     sim.solve_static()
     q = sim.mbs.systemData.GetODE2Coordinates()
     v = sim.mbs.systemData.GetODE2Coordinates_t()
-    pos, vel = sim.loads.wheel_states(q, v)
-    contact = best_call_time(lambda: sim.loads.contact.forces(pos, vel))
+    loads = sim.vehicle.loads
+    pos, vel = loads.wheel_states(q, v)
+    contact = best_call_time(lambda: loads.contact.forces(pos, vel))
     # the whole update also writes 12 loads and 12 spring offsets into Exudyn each step
-    pre_step = best_call_time(lambda: sim.loads.apply(sim.mbs, q, v, drive=False))
+    pre_step = best_call_time(lambda: loads.apply(sim.mbs, q, v, DriverInputs(0.0, 0.0, 0.0)))
     steps = round(simulated / step)
     return {"steps": steps, "contact_call_s": contact, "pre_step_call_s": pre_step,
             "contact_share": contact * steps / wall, "pre_step_share": pre_step * steps / wall}

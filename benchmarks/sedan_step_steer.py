@@ -14,7 +14,7 @@ import cProfile
 import pstats
 import statistics
 
-from vehdyn.simulations import open_scenario
+from vehdyn.simulation import open_scenario
 
 
 def run_once():
@@ -33,7 +33,7 @@ def profile() -> None:
         return max((v[3] for k, v in stats.stats.items() if fragment in f"{k[0]}:{k[2]}"),
                    default=0.0)
 
-    pre_step = cumulative("car_loads.py:__call__")
+    pre_step = cumulative("simulation.py:__call__")
     tyres = cumulative("exudyn_tires.py:apply")
     print(f"profiled wall {total:.2f} s: Python pre-step {pre_step / total:.0%} "
           f"(tyres {tyres / total:.0%}), Exudyn and the rest {1 - pre_step / total:.0%}")

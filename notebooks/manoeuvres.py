@@ -23,8 +23,8 @@
 import matplotlib.pyplot as plt
 import numpy as np
 
-from vehdyn.analysis.car_plots import car_figure
-from vehdyn.simulations import open_scenario
+from vehdyn.simulation import open_scenario
+from vehdyn.vehicles.car.plots import car_figure
 
 
 def run(name, *overrides):
@@ -63,7 +63,7 @@ for a in ax:
 # %%
 for speed in ("60 km/h", "70 km/h"):
     res = run("sedan_double_lane_change", f"initial_speed='{speed}'", "solver.end_time=7.2",
-              f"driver.speed_control.speed='{speed}'")
+              f"speed_control.speed='{speed}'")
     k = res.kpis
     print(f"{speed}: cones hit {k.cones_hit:.0f}, entry {3.6 * k.entry_speed:.1f} km/h, peak ay "
           f"{k.course_peak_lateral_acceleration:.2f} m/s^2, peak yaw rate "

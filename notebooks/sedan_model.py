@@ -22,8 +22,8 @@
 import matplotlib.pyplot as plt
 import numpy as np
 
-from vehdyn.simulations import open_model_at_rest, open_scenario
-from vehdyn.vehicles.car_kinematics import KinematicsRig
+from vehdyn.simulation import open_model_at_rest, open_scenario
+from vehdyn.vehicles.car.kinematics import KinematicsRig
 
 # %% [markdown]
 # ## The model at rest
@@ -44,7 +44,7 @@ print("weight [N]:", round(info["total_mass"] * 9.81, 1))
 # travel, and the steering wheel is turned; Exudyn's static solver closes the loops.
 
 # %%
-rig = KinematicsRig(sim.params)
+rig = KinematicsRig(sim.model)
 travel = np.linspace(-0.06, 0.06, 13)
 g = rig.travel_sweep(travel)
 fig, ax = plt.subplots(1, 3, figsize=(13, 4), constrained_layout=True)

@@ -34,21 +34,25 @@ def _commit() -> str:
         return "unknown"
 
 
-def _run(name: str) -> xr.Dataset:
-    res = vehdyn.run(name)
+def _run(name: str, overrides: list[str]) -> xr.Dataset:
+    res = vehdyn.run(name, overrides)
     ds = res.data.copy()
     ds.attrs = {f"kpi.{k}": float(v) for k, v in res.kpis.items()}
     ds.attrs["wall_time"] = float(res.stats["wall_time"])
     return ds
 
 
-def record(path: Path, names: list[str]) -> None:
+def record(path: Path, names: list[str], overrides: list[str]) -> None:
     """Run each scenario and write its channels and KPIs to a group of `path`."""
     stamp = {"commit": _commit(), "date": time.strftime("%Y-%m-%d %H:%M:%S"),
-             "vehdyn": vehdyn.__version__}
+             "vehdyn": vehdyn.__version__, "overrides": " ".join(overrides)}
     xr.Dataset(attrs=stamp).to_netcdf(path, engine="h5netcdf", mode="w")
     for name in names:
-        ds = _run(name)
+        try:
+            ds = _run(name, overrides)
+        except vehdyn.SimulationError as exc:
+            print(f"{name}: not recorded ({exc})", flush=True)
+            continue
         ds.to_netcdf(path, engine="h5netcdf", mode="a", group=name)
         print(f"{name}: {ds.sizes['time']} samples, {len(ds.data_vars)} channels, "
               f"{ds.attrs['wall_time']:.1f} s", flush=True)
@@ -63,14 +67,15 @@ def _relative(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.nanmax(np.where(np.isnan(diff), np.inf, diff))) / scale if a.size else 0.0
 
 
-def compare(path: Path, names: list[str], tolerance: float) -> int:
+def compare(path: Path, names: list[str], tolerance: float, overrides: list[str]) -> int:
     """Rerun each scenario and compare with the reference; the number of differences."""
     head = xr.open_dataset(path, engine="h5netcdf")
-    print(f"reference: commit {head.attrs['commit']} of {head.attrs['date']}")
+    print(f"reference: commit {head.attrs['commit']} of {head.attrs['date']}, overrides "
+          f"{head.attrs.get('overrides') or 'none'}")
     failures = 0
     for name in names:
         ref = xr.open_dataset(path, engine="h5netcdf", group=name)
-        new = _run(name)
+        new = _run(name, overrides)
         rows = []
         for key, value in ref.attrs.items():
             if key.startswith("kpi."):
@@ -99,12 +104,16 @@ def main() -> None:
     parser.add_argument("file", type=Path)
     parser.add_argument("--scenario", action="append", help="only these (default: all shipped)")
     parser.add_argument("--tolerance", type=float, default=1e-6)
+    parser.add_argument("--set", action="append", default=[], dest="overrides",
+                        help="key=value for every run, e.g. solver.relative_tolerance=1e-10 "
+                        "(constraint forces and accelerations then show the model, not the "
+                        "Newton tolerance)")
     args = parser.parse_args()
     names = args.scenario or list(resources.builtin("scenarios"))
     if args.mode == "record":
-        record(args.file, names)
+        record(args.file, names, args.overrides)
     else:
-        sys.exit(1 if compare(args.file, names, args.tolerance) else 0)
+        sys.exit(1 if compare(args.file, names, args.tolerance, args.overrides) else 0)
 
 
 if __name__ == "__main__":

@@ -22,14 +22,14 @@ import pandas as pd
 from scipy.linalg import expm
 
 import vehdyn
-from vehdyn.car_scenario import load_car_model
-from vehdyn.simulations import open_scenario
-from vehdyn.vehicles.car_single_track import car_single_track
+from vehdyn.scenario import load_model
+from vehdyn.simulation import open_scenario
+from vehdyn.vehicles.car.single_track import car_single_track
 
 HERE = Path(__file__).parent
 CHANNELS = ["chassis.yaw_rate", "chassis.ay", "chassis.roll_rate", "wheel_FL.steer_angle",
             "tie_rod_FL.force"]
-LIMIT_SCENARIO = ["initial_speed=15", "driver.speed_control.speed=15",
+LIMIT_SCENARIO = ["initial_speed=15", "speed_control.speed=15",
                   "driver.steering.amplitude='8 deg'"]
 
 
@@ -57,7 +57,7 @@ def step_steer(speed: int) -> None:
 def single_track_limit() -> None:
     sim = open_scenario("sedan_step_steer_15", LIMIT_SCENARIO)
     run = sim.run().data
-    model = car_single_track(load_car_model("sedan"))
+    model = car_single_track(load_model("sedan"), 9.81)  # the shipped scenarios' gravity
     a, b = model.matrices(15.0)
     dt = 0.005
     t = np.arange(0.0, float(run["time"][-1]) + 1e-9, dt)

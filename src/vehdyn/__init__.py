@@ -9,11 +9,10 @@
 from .errors import InputError, SimulationError
 from .results import Result
 from .scenario import load_model, load_scenario
-from .simulation import Simulation
-from .simulations import run_scenario
+from .simulation import Simulation, open_model_at_rest, open_scenario, run
 
-run = run_scenario
+run_scenario = run
 
 __all__ = ["InputError", "Result", "Simulation", "SimulationError", "load_model",
-           "load_scenario", "run", "run_scenario"]
+           "load_scenario", "open_model_at_rest", "open_scenario", "run", "run_scenario"]
 __version__ = "0.1.0"

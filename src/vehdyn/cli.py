@@ -68,7 +68,7 @@ def run(scenario: Annotated[str, typer.Argument(help="built-in scenario name or 
         set_: SetOption = None, quiet: QuietOption = False,
         as_json: JsonOption = False) -> None:
     """Run a scenario: summary with wall time, real-time factor and KPIs on stdout."""
-    from .simulations import open_scenario
+    from .simulation import open_scenario
 
     with user_errors(), stdout_kept_for(as_json):
         writable_output(out, (".nc", ".csv"), "--out")
@@ -166,7 +166,7 @@ def _print_summary(summary: dict, as_json: bool, name: str) -> None:
 
 def _simulation_for(name: str, overrides: list[str]):
     """A simulation for a scenario, or for a model on level ground at rest."""
-    from .simulations import open_model_at_rest, open_scenario
+    from .simulation import open_model_at_rest, open_scenario
 
     if name in resources.builtin("models") or _is_model_file(name):
         return open_model_at_rest(name, overrides)
@@ -198,7 +198,7 @@ def keys(scenario: Annotated[str, typer.Argument(help="scenario or model (name o
 
     with user_errors(), stdout_kept_for(as_json):
         sim = _simulation_for(scenario, set_ or [])
-        listing = parameter_keys(sim.scenario) + parameter_keys(_model_of(sim), "model.")
+        listing = parameter_keys(sim.scenario) + parameter_keys(sim.model, "model.")
     if as_json:
         typer.echo(json_text([vars(k) for k in listing]))
         return
@@ -208,11 +208,6 @@ def keys(scenario: Annotated[str, typer.Argument(help="scenario or model (name o
         unit = f" {k.unit}" if k.unit else ""
         typer.echo(f"{k.key:<{width}}  {value}{unit}"
                    f"{'  # ' + k.description if k.description else ''}")
-
-
-def _model_of(sim):
-    """The vehicle parameters of a simulation (tracked: .model, car: .params)."""
-    return getattr(sim, "params", None) or sim.model
 
 
 @app.command()

@@ -150,7 +150,26 @@ def validate(schema: type[M], data: dict[str, Any], source: str,
         errors = exc.errors()
         # a misspelled key shows up as an unknown key and as a missing one: name the typo
         first = next((e for e in errors if e["type"] == "extra_forbidden"), errors[0])
-        raise _input_error(schema, first, source, overrides or [], prefix) from None
+        canonical = [_indexed(data, o) for o in overrides or []]
+        raise _input_error(schema, first, source, canonical, prefix) from None
+
+
+def _indexed(data: Any, override: str) -> str:
+    """An override with the list elements it names by `name` given by index instead (the
+    key paths of validation errors use indices)."""
+    key, sep, value = override.partition("=")
+    parts, node = [], data
+    for part in key.strip().split("."):
+        if isinstance(node, list):
+            names = [e.get("name") if isinstance(e, dict) else None for e in node]
+            if part in names:
+                part = str(names.index(part))
+            node = node[int(part)] if part.lstrip("-").isdigit() and -len(node) <= int(
+                part) < len(node) else None
+        else:
+            node = node.get(part) if isinstance(node, dict) else None
+        parts.append(part)
+    return ".".join(parts) + sep + value
 
 
 _ECHO_LIMIT = 60  # longest input repr quoted in an error line [characters]

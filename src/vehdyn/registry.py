@@ -3,7 +3,9 @@
 vehdyn's own are listed here; an installed package adds its own through Python entry points in
 the groups ``vehdyn.vehicle_kinds``, ``vehdyn.templates`` and ``vehdyn.tires`` (the entry point's
 name is the tag used in model files, its object the plug-in); a script or a test calls
-:func:`register`. Objects are imported when first asked for.
+:func:`register`. Objects are imported when first asked for; a plug-in given as a class is
+instantiated once (protocols: vehdyn.vehicle_kind.VehicleKind,
+vehdyn.components.suspension.template.SuspensionTemplate, vehdyn.tire.model.TireModel).
 
     [project.entry-points."vehdyn.templates"]
     trailing_twist_beam = "my_package.twist_beam:TwistBeam"
@@ -47,8 +49,9 @@ _WHAT = {"vehicle_kinds": "vehicle kind", "templates": "template", "tires": "tyr
 
 
 def register(group: Group, name: str, plugin: Any) -> None:
-    """Make `plugin` available under `name` in `group` (replaces a plug-in of that name)."""
-    _REGISTERED[group][name] = plugin
+    """Make `plugin` available under `name` in `group` (replaces a plug-in of that name); a
+    class is instantiated once."""
+    _REGISTERED[group][name] = _instance(plugin)
     _LOADED[group].pop(name, None)
 
 
@@ -88,4 +91,8 @@ def _entry_points(group: Group) -> dict[str, str]:
 
 def _load(target: str) -> Any:
     module, _, attribute = target.partition(":")
-    return getattr(importlib.import_module(module), attribute)
+    return _instance(getattr(importlib.import_module(module), attribute))
+
+
+def _instance(plugin: Any) -> Any:
+    return plugin() if isinstance(plugin, type) else plugin

@@ -1,109 +1,58 @@
-"""Scenario files: which vehicle, which ground, which manoeuvre, which solver.
+"""Scenario and model files, for every vehicle kind: which vehicle, which road, which driver,
+which wind, which solver.
 
-A scenario names its model (a built-in name or a path relative to the scenario file). Command
-line overrides ``--set key.path=value`` change the scenario; ``--set model.key.path=value``
-changes the model's parameters.
+A model file states its `kind` ('car', 'tracked', or a plug-in's); the kind's schema validates
+it. A scenario states the kind it is for and names its model (a built-in name or a path,
+relative to the scenario file first). Command-line overrides ``--set key.path=value`` change
+the scenario; ``--set model.key.path=value`` changes the model's parameters.
+
+    scenario, model = load_scenario("pt91_obstacle_right", ["solver.end_time=12"])
 """
 
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated, Any
 
-from pydantic import Field, model_validator
+from pydantic import Field
 
-from . import resources
+from . import registry, resources
+from .components.aero import WindSpec
 from .config import COMMAND_LINE, Strict, apply_overrides, read_toml, validate
 from .core.solver import SolverParameters
+from .driver.spec import DriverSpec
+from .driver.speed_control import SpeedControl
 from .errors import InputError
-from .road import profile
-from .units import Acceleration, Damping, Length, Speed, Stiffness
-from .vehicles.tracked_params import TrackedVehicleParameters
+from .road.layout import RoadSpec
+from .units import Acceleration, Speed
 
 
-class GroundProfileSpec(Strict):
-    """A ground profile under one wheel track, along the global x axis.
+class Scenario(Strict):
+    """A manoeuvre of a vehicle on a road, with a driver, wind and solver settings."""
 
-    Shapes: 'flat'; 'step' (a vertical face at `position`, the ground stays `height` higher
-    after it); 'ramp' (rises over `rise_length`, then stays higher); 'trapezoid' (rise, flat top,
-    fall back to the original level; zero flank lengths give a rectangular block).
-    """
-
-    shape: Literal["flat", "step", "trapezoid", "ramp"] = "flat"
-    position: Length = 0.0
-    """x where the obstacle starts [m]"""
-    height: Length = 0.0
-    """obstacle height [m] (may be negative for a dip)"""
-    rise_length: Annotated[Length, Field(ge=0.0)] = 0.0
-    """horizontal length of the rising flank [m] (trapezoid, ramp)"""
-    top_length: Annotated[Length, Field(ge=0.0)] = 0.0
-    """length of the flat top [m] (trapezoid)"""
-    fall_length: Annotated[Length, Field(ge=0.0)] = 0.0
-    """horizontal length of the falling flank [m] (trapezoid)"""
-
-    def build(self) -> profile.GroundProfile:
-        """The polyline of this profile."""
-        match self.shape:
-            case "flat":
-                return profile.flat(0.0)
-            case "step":
-                return profile.step(self.position, self.height)
-            case "ramp":
-                return profile.ramp(self.position, self.height, self.rise_length)
-            case _:
-                return profile.trapezoid(self.position, self.height, self.rise_length,
-                                         self.top_length, self.fall_length)
-
-
-class GroundSpec(Strict):
-    """Ground under the left and right track, optionally per wheel (e.g. 'R3')."""
-
-    left: GroundProfileSpec = GroundProfileSpec()
-    right: GroundProfileSpec = GroundProfileSpec()
-    wheels: dict[str, GroundProfileSpec] = {}
-
-    def for_station(self, name: str) -> GroundProfileSpec:
-        """Profile under the station 'L1'..'Rn'."""
-        if name in self.wheels:
-            return self.wheels[name]
-        return self.left if name.startswith("L") else self.right
-
-
-class SpeedControl(Strict):
-    """PI controller of the hull speed acting through a longitudinal drive force."""
-
-    speed: Annotated[Speed, Field(ge=0.0)]
-    """target forward speed, also the initial speed [m/s]"""
-    proportional_gain: Annotated[Damping, Field(ge=0.0)] = 2.0e5
-    """drive force per speed error [N*s/m]"""
-    integral_gain: Annotated[Stiffness, Field(ge=0.0)] = 2.0e5
-    """drive force per integrated speed error [N/m]"""
-    enabled: bool = True
-
-
-class TrackedScenario(Strict):
-    """A tracked vehicle driving over ground profiles at controlled speed."""
-
-    kind: Literal["tracked"] = "tracked"
+    kind: str
+    """the vehicle kind the scenario is for ('car', 'tracked'); its model must be one"""
     name: str
     description: str = ""
     model: str
+    """built-in model name, or a TOML path (relative to the scenario file first)"""
     solver: SolverParameters = SolverParameters()
-    speed_control: SpeedControl
-    ground: GroundSpec = GroundSpec()
+    initial_speed: Annotated[Speed, Field(ge=0.0)] = 0.0
+    """forward speed at the start [m/s] (wheels rolling freely)"""
+    initial_vertical_velocity: Speed = 0.0
+    """initial vertical velocity of every body [m/s], e.g. to excite a free vibration"""
+    driver: DriverSpec = DriverSpec()
+    speed_control: SpeedControl | None = None
+    """when given, throttle and brake come from the PI speed controller (until a brake
+    signal acts)"""
+    road: RoadSpec = RoadSpec()
+    wind: WindSpec = WindSpec()
     gravity: Annotated[Acceleration, Field(gt=0.0)] = 9.81
     """gravitational acceleration [m/s^2]"""
-    points: list[str] = ["P1", "P2"]
-    """hull points of the model to record"""
-    initial_vertical_velocity: Speed = 0.0
-    """initial vertical hull and wheel velocity [m/s], e.g. to excite free vibration"""
-
-    @model_validator(mode="after")
-    def _wheel_names(self):
-        bad = [k for k in self.ground.wheels if not (k[:1] in "LR" and k[1:].isdigit())]
-        if bad:
-            raise ValueError(f"ground.wheels keys must look like 'L1' or 'R6', got {bad}")
-        return self
+    points: list[str] | None = None
+    """body points of the model to record (its [points] table); None: all of them"""
+    model_overrides: list[str] = []
+    """'key.path=value' changes to the model for this scenario (e.g. an asymmetric brake)"""
 
 
 def split_overrides(overrides: list[str]) -> tuple[list[str], list[str]]:
@@ -114,40 +63,77 @@ def split_overrides(overrides: list[str]) -> tuple[list[str], list[str]]:
 
 
 def load_model(name_or_path: str | Path, overrides: list[str] | None = None,
-               base: Path | None = None) -> TrackedVehicleParameters:
-    """Validated vehicle parameters from a built-in name or a TOML path."""
+               base: Path | None = None, file_overrides: list[str] | None = None,
+               file_overrides_source: str | None = None) -> Any:
+    """Validated vehicle parameters of any kind from a built-in name or a TOML path.
+
+    Args:
+        overrides: 'key=value' changes from the command line (errors name it and the key
+            with its 'model.' prefix)
+        base: folder a relative model path is looked for in first
+        file_overrides: changes from a file (a scenario's model_overrides), applied first
+        file_overrides_source: where those come from, for their errors
+    Raises:
+        InputError: no such model, no or an unknown kind, or invalid parameters
+    """
     path = resources.resolve_model(name_or_path, base)
-    data = apply_overrides(read_toml(path), overrides or [], COMMAND_LINE)
-    return validate(TrackedVehicleParameters, data, str(path), overrides=overrides,
+    data = apply_overrides(read_toml(path), file_overrides or [],
+                           file_overrides_source or str(path))
+    data = apply_overrides(data, overrides or [], COMMAND_LINE)
+    kind = model_kind(data, str(path))
+    return validate(kind.parameters, data, str(path), base=path.parent, overrides=overrides,
                     prefix="model.")
 
 
+def model_kind(data: dict, source: str):
+    """The vehicle kind a model's data states in `kind`."""
+    tag = data.get("kind")
+    if not isinstance(tag, str):
+        known = ", ".join(registry.names("vehicle_kinds"))
+        raise InputError(f"missing or not a name (state the vehicle kind: {known})",
+                         source=source, key="kind")
+    return registry.get("vehicle_kinds", tag, source=source, key="kind")
+
+
 def load_scenario(name_or_path: str | Path, overrides: list[str] | None = None
-                  ) -> tuple[TrackedScenario, TrackedVehicleParameters]:
-    """Scenario and its vehicle parameters, with 'key=value' overrides applied."""
+                  ) -> tuple[Scenario, Any]:
+    """A scenario and its vehicle's parameters, with 'key=value' overrides applied."""
     scen_over, model_over = split_overrides(overrides or [])
     path = resources.resolve_scenario(name_or_path)
     data = apply_overrides(read_toml(path), scen_over, COMMAND_LINE)
-    scenario = validate(TrackedScenario, data, str(path), overrides=scen_over)
-    model = load_model(resources.model_of_scenario(scenario.model, path), model_over)
-    missing = [p for p in scenario.points if p not in model.points]
-    if missing:
-        raise InputError(f"hull points {missing} are not defined in the model's [points]",
-                         source=str(path), key="points")
-    n = model.stations_per_side
-    bad = [k for k in scenario.ground.wheels if int(k[1:]) > n or int(k[1:]) < 1]
-    if bad:
-        raise InputError(f"the model has stations 1..{n}, got {bad}", source=str(path),
-                         key="ground.wheels")
+    return scenario_from_data(data, path, scen_over, model_over)
+
+
+def scenario_from_data(data: dict, path: Path, scen_over: list[str] | None = None,
+                       model_over: list[str] | None = None) -> tuple[Scenario, Any]:
+    """A scenario from the data of its file at `path` (overrides already applied; scen_over
+    only names them in errors) and its vehicle's parameters with model_over applied."""
+    scenario = validate(Scenario, data, str(path), base=path.parent, overrides=scen_over)
+    model_path = resources.model_of_scenario(scenario.model, path)
+    model = load_model(model_path, model_over, file_overrides=scenario.model_overrides,
+                       file_overrides_source=f"{path}: model_overrides")
+    _check_pairing(scenario, model, str(path))
     return scenario, model
 
 
-def scenario_at_rest(model: str, overrides: list[str] | None = None
-                     ) -> tuple[TrackedScenario, TrackedVehicleParameters]:
-    """A scenario that holds a model at rest on level ground (for info and dae)."""
+def _check_pairing(scenario: Scenario, model: Any, source: str) -> None:
+    """The scenario's kind is its model's, and the kind can run the scenario."""
+    if scenario.kind != model.kind:
+        raise InputError(f"the scenario is for kind {scenario.kind!r}, its model "
+                         f"{model.name!r} is a {model.kind!r}", source=source, key="kind")
+    kind = registry.get("vehicle_kinds", model.kind)
+    try:
+        kind.check(scenario, model)
+    except InputError as exc:
+        raise InputError(exc.message, source=source, key=exc.key) from None
+
+
+def scenario_at_rest(model: str, overrides: list[str] | None = None) -> tuple[Scenario, Any]:
+    """A scenario that holds a model at rest on level ground (for info, dae and keys)."""
     scen_over, model_over = split_overrides(overrides or [])
     params = load_model(model, model_over)
-    data = apply_overrides({"name": "at_rest", "model": model, "points": [],
-                            "speed_control": {"speed": 0.0, "enabled": False}},
+    data = apply_overrides({"kind": params.kind, "name": "at_rest", "model": model},
                            scen_over, COMMAND_LINE)
-    return validate(TrackedScenario, data, COMMAND_LINE), params
+    scenario = validate(Scenario, data, COMMAND_LINE, overrides=scen_over)
+    _check_pairing(scenario, params, COMMAND_LINE)
+    return scenario, params

@@ -1,171 +1,277 @@
-"""Simulation facade: joins a vehicle, a scenario and the solver, returns a Result.
+"""The one runtime: joins a scenario and a vehicle of any kind, builds it into Exudyn, finds
+its static equilibrium, runs it, and returns a Result.
 
-    sim = Simulation(scenario, model)      # validated objects, see scenario.load_scenario
-    sim.build()                            # Exudyn system, inspectable (see core.dae)
-    sim.solve_static()                     # static equilibrium (restraint + ground springs)
-    result = sim.run()                     # dynamic run from that equilibrium
+    scenario, model = vehdyn.load_scenario("sedan_step_steer_20")
+    sim = Simulation(scenario, model)
+    sim.build()            # the Exudyn system, sim.mbs, inspectable (core.dae)
+    sim.solve_static()     # static equilibrium, with the vehicle's trim passes
+    result = sim.run()     # the dynamic run from there
 """
 
 from __future__ import annotations
 
+import time
+from typing import Any
+
 import exudyn as exu
 import numpy as np
+import xarray as xr
 
-from .analysis.tracked_kpis import KPI_UNITS, tracked_kpis
-from .analysis.tracked_plots import plot_tracked
 from .core.dae import DaeReport, inspect_dae
 from .core.recorder import Recorder
-from .core.solver import INTERRUPTED, progress_hook, run_stats, solve_dynamic, solve_static
-from .errors import InputError, SimulationError
-from .results import Result
-from .road.disc_contact import DiscGroundContact
-from .road.profile import stacked_segments
-from .scenario import TrackedScenario
-from .vehicles.tracked import (
-    TrackedVehicle,
-    build_tracked_vehicle,
-    station_names,
-    wheel_positions_xy,
+from .core.solver import (
+    INTERRUPTED,
+    StopMonitor,
+    progress_hook,
+    run_stats,
+    solve_dynamic,
+    solve_static,
 )
-from .vehicles.tracked_channels import tracked_channels
-from .vehicles.tracked_info import model_info
-from .vehicles.tracked_loads import TrackedLoads
-from .vehicles.tracked_params import TrackedVehicleParameters
+from .driver.inputs import DriverInputs
+from .driver.spec import DriverRun
+from .errors import SimulationError
+from .results import Result
+from .scenario import Scenario
+from .vehicle_kind import BuildContext, Channels, Vehicle, kind_of
+
+MAX_TRIM_PASSES = 6
+"""static solves after the first that a vehicle's trim may ask for"""
+BRAKE_APPLIED = 0.01
+"""brake pedal above which the brake counts as applied (stop condition) [-]"""
 
 
 class Simulation:
-    """A tracked-vehicle scenario on Exudyn.
+    """A scenario on Exudyn, for any vehicle kind.
 
     Args:
-        scenario: validated scenario
-        model: validated vehicle parameters
-        progress: callable(fraction) reporting progress in [0, 1], or None
+        scenario: validated scenario; model: the vehicle's validated parameters
+        progress: callable(fraction) of the simulated time, or None
+        planning_progress: callable(fraction) while the driver plans its line through
+            cones before the run (only when the line is not cached), or None
     """
 
-    def __init__(self, scenario: TrackedScenario, model: TrackedVehicleParameters,
-                 progress=None):
-        self.scenario = scenario
-        self.model = model
-        self.progress = progress
+    def __init__(self, scenario: Scenario, model: Any, progress=None, planning_progress=None):
+        self.scenario, self.model = scenario, model
+        self.kind = kind_of(model)
+        self.progress, self.planning_progress = progress, planning_progress
         self.mbs = None
-        self.vehicle: TrackedVehicle | None = None
-        self.loads: TrackedLoads | None = None
+        self.vehicle: Vehicle | None = None
+        self.recorder: Recorder | None = None
+        """the last run's records (coordinates, velocities, accelerations, named signals)"""
         self.static_done = False
+        self.planning_time: float | None = None
 
     # -- assembly -------------------------------------------------------------------------
-    def build(self) -> TrackedVehicle:
-        """Create the Exudyn system and assemble it (static mode: restraint and springs on)."""
+    def build(self) -> Vehicle:
+        """Create the Exudyn system and assemble the vehicle into it."""
         self._container = exu.SystemContainer()
         self.mbs = self._container.AddSystem()
         s = self.scenario
-        profiles = [s.ground.for_station(n).build() for n in station_names(self.model)]
-        x0 = wheel_positions_xy(self.model)[:, 0]
-        heights = [float(p.height(x)[0]) for p, x in zip(profiles, x0, strict=True)]
-        self.vehicle = build_tracked_vehicle(self.mbs, self.model, s.gravity, heights)
-        contact = DiscGroundContact(stacked_segments(profiles), self.vehicle.contact_parameters())
+        self.road = s.road.build()
+        self.vehicle = self.kind.build(BuildContext(self.mbs, s.gravity, self.road, s),
+                                       self.model)
         self.mbs.Assemble()  # coordinate indices exist only after assembly
-        self.loads = TrackedLoads(self.mbs, self.vehicle, contact, s.speed_control, s.solver.step,
-                                  gravity=s.gravity)
+        self.vehicle.bind(self.mbs)
+        self.static_done = False
         return self.vehicle
 
     # -- static ---------------------------------------------------------------------------
-    def solve_static(self) -> None:
-        """Static equilibrium; afterwards the solution is the initial state of the run."""
+    def solve_static(self, trim: bool = True) -> None:
+        """Static equilibrium (with trim, the vehicle's trim passes); afterwards the solution
+        is the initial state of the run."""
         if self.mbs is None:
             self.build()
         mbs = self.mbs
-        self.vehicle.set_static_mode(mbs, True)
-        solve_static(mbs, "check that every wheel touches the ground at the start")
+        self._static_solve()
+        for _ in range(MAX_TRIM_PASSES if trim else 0):
+            if not self.vehicle.trim(mbs):
+                break
+            self._static_solve()
         q = mbs.systemData.GetODE2Coordinates()
         mbs.systemData.SetODE2Coordinates(q, configuration=exu.ConfigurationType.Initial)
         self.static_done = True
 
+    def _static_solve(self) -> None:
+        self.vehicle.set_static_mode(self.mbs, True)
+        solve_static(self.mbs, "check the hardpoints (a mechanism that cannot close), that "
+                     "every wheel touches the ground, and the loads")
+
     def static_wheel_loads(self) -> np.ndarray:
-        """Ground normal force of each station in the current state, from the contact law [N]."""
-        q = self.mbs.systemData.GetODE2Coordinates()
-        v = np.zeros_like(q)
-        pos, vel = self.loads.wheel_states(q, v)
-        return self.loads.contact.forces(pos, vel).normal_force
+        """Ground normal force of each wheel in the current state [N] (after solve_static)."""
+        return self.vehicle.static_wheel_loads(self.mbs)
 
     def dae(self) -> DaeReport:
-        """M, B, lambda, g, h' of the dynamic system at static equilibrium (seed eq. (7)).
-
-        The static restraint and ground springs are switched off and the contact loads of the
-        run are applied at the equilibrium state, so this is the DAE the integrator solves.
-        """
+        """M, B, lambda, g, h' of the dynamic system at static equilibrium (seed 003 eq. (7)):
+        the static restraints and locks off and the run's loads at rest applied, so this is
+        the DAE the integrator solves."""
         if not self.static_done:
             self.solve_static()
         mbs = self.mbs
         self.vehicle.set_static_mode(mbs, False)
         q = mbs.systemData.GetODE2Coordinates()
-        mbs.systemData.SetODE2Coordinates_t(np.zeros_like(q))
-        self.loads.apply(mbs, q, np.zeros_like(q), drive=False)
+        v = np.zeros_like(q)
+        mbs.systemData.SetODE2Coordinates_t(v)
+        self.vehicle.apply(mbs, 0.0, q, v, DriverInputs(0.0, 0.0, 0.0))
         return inspect_dae(mbs)
 
     def info(self) -> dict:
-        """Bodies, joints, force elements, coordinates, constraints, DOF, mass and CG."""
-        if self.mbs is None:
-            self.build()
-        return model_info(self.mbs, self.vehicle, self.dae())
+        """Bodies, joints, force elements, coordinates, constraints, DOF, mass, CG and the
+        kind's derived figures."""
+        if not self.static_done:
+            self.solve_static()
+        wheel_loads = self.static_wheel_loads()
+        return self.vehicle.info(self.mbs, self.dae(), wheel_loads)
 
     # -- dynamic --------------------------------------------------------------------------
-    def _initial_velocities(self) -> None:
-        mbs = self.mbs
-        v = np.zeros(mbs.systemData.GetODE2Coordinates().shape)
-        for body in self.vehicle.bodies:
-            i = int(mbs.GetNodeODE2Index(body.node))
-            v[i] = self.scenario.speed_control.speed
-            v[i + 2] = self.scenario.initial_vertical_velocity
-        mbs.systemData.SetODE2Coordinates_t(v, configuration=exu.ConfigurationType.Initial)
+    def new_driver(self) -> DriverRun:
+        """A fresh driver for a run of the scenario."""
+        s = self.scenario
+        return DriverRun(s.driver, s.speed_control, self.vehicle.driver_view(), s.solver.step)
 
     def run(self) -> Result:
         """Static equilibrium (if the scenario asks for it), then the dynamic run."""
-        if self.scenario.solver.stop is not None:
-            raise InputError("a tracked run keeps its speed: stopping at standstill is for car "
-                             "runs", source=self.scenario.name, key="solver.stop")
         if self.mbs is None:
             self.build()
-        if self.scenario.solver.static_equilibrium and not self.static_done:
+        s, mbs = self.scenario, self.mbs
+        if s.solver.static_equilibrium and not self.static_done:
             self.solve_static()
-        mbs, s = self.mbs, self.scenario
         self.vehicle.set_static_mode(mbs, False)
-        self._initial_velocities()
-        n = mbs.systemData.GetODE2Coordinates().size
-        rec = Recorder(n, {"wheel_force": (len(self.vehicle.stations), 3), "drive_force": ()},
+        self.vehicle.set_initial_velocities(mbs, s)
+        driver = self.new_driver()
+        self._prepare(driver)
+        self.vehicle.start_in_steady_drive(mbs, driver, s)
+        rec = Recorder(mbs.systemData.GetODE2Coordinates().size, self.vehicle.record_shapes,
                        s.solver.output_period, s.solver.end_time)
-        self.loads.recorder = rec
-        self.loads.progress = progress_hook(self.progress, s.solver.end_time)
-        mbs.SetPreStepUserFunction(self.loads)
-        # loads of the first step: Exudyn calls the pre-step function only after it has begun
-        q0 = mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Initial)
-        v0 = mbs.systemData.GetODE2Coordinates_t(configuration=exu.ConfigurationType.Initial)
-        self.loads.apply(mbs, q0, v0, drive=True)
+        self.recorder = rec
+        loop = RunLoop(self.vehicle, driver, rec, s.solver.step,
+                       progress_hook(self.progress, s.solver.end_time),
+                       StopMonitor(s.solver.stop) if s.solver.stop else None)
+        mbs.SetPreStepUserFunction(loop)
+        loop.first_step(mbs)
         error, wall = solve_dynamic(mbs, s.solver)
-        self._record_final(rec, error is None)
-        result = self._result(rec.trimmed(), wall, complete=error is None)
+        if error is None:
+            loop.record_final(mbs)
+            if self.progress is not None:  # also when the stop condition ended it early
+                self.progress(1.0)
+        result = self._result(rec.trimmed(), wall, error is None, loop.stop)
         if error is not None:
             t_fail = float(rec.time[-1]) if rec.count else 0.0
             if error == INTERRUPTED:
                 raise SimulationError("", t_fail, result, interrupted=True)
-            raise SimulationError(f"{error}; likely cause: step too large for the contact "
-                                  "stiffness or a wheel leaving its profile", t_fail, result)
+            raise SimulationError(f"{error}; likely cause: a step too large for the stiffest "
+                                  "contact, or a wheel lifting off its road", t_fail, result)
         return result
 
-    def _record_final(self, rec: Recorder, finished: bool) -> None:
-        if not finished:
+    def _prepare(self, driver: DriverRun) -> None:
+        """Let the driver plan its line before the run, timed (planning_time [s], None when
+        it plans nothing) and reported to planning_progress."""
+        self.planning_time = None
+        if not driver.plans_line:
             return
-        mbs = self.mbs
+        t0 = time.perf_counter()
+        driver.prepare(self.planning_progress)
+        self.planning_time = time.perf_counter() - t0
+
+    def _result(self, rec: Recorder, wall: float, complete: bool,
+                stop: StopMonitor | None) -> Result:
+        s = self.scenario
+        ds = dataset(self.vehicle.channels(self.mbs, rec), rec.time)
+        ds.attrs.update(scenario=s.name, model=self.model.name, kind=self.model.kind)
+        ds.attrs.update(self.vehicle.attributes(ds))
+        sim_time = float(rec.time[-1]) if rec.count else 0.0
+        stats = run_stats(self.mbs, sim_time, wall, s.solver.step)
+        if self.planning_time is not None:  # before the run, not in wall_time
+            stats["planning_time"] = self.planning_time
+        kpis, units, notes = self.kind.kpis(ds, s, self.model)
+        if complete and stop is not None:
+            notes.append(stop.note(sim_time, s.solver.end_time))
+        return Result(ds, kpis, units, stats, self.kind.plot, complete, notes)
+
+
+def dataset(channels: Channels, time_s: np.ndarray) -> xr.Dataset:
+    """Channels as a Dataset over time [s], every variable with units and a description."""
+    data = {k: xr.DataArray(v, dims="time", attrs={"units": u, "description": d})
+            for k, (v, u, d) in channels.items()}
+    return xr.Dataset(data, coords={"time": ("time", time_s, {"units": "s",
+                                                               "description": "simulated time"})})
+
+
+class RunLoop:
+    """Exudyn's pre-step function of a run: driver, vehicle loads, recording, progress, stop.
+
+    Exudyn passes the time at the end of the step; the state is still the one at its start.
+
+    Args:
+        vehicle: the built vehicle; driver: the run's driver; recorder: where samples go
+        step: time step [s]; progress: callable(t) or None; stop: the stop condition or None
+    """
+
+    def __init__(self, vehicle: Vehicle, driver: DriverRun, recorder: Recorder, step: float,
+                 progress=None, stop: StopMonitor | None = None):
+        self.vehicle, self.driver, self.recorder = vehicle, driver, recorder
+        self.step, self.progress, self.stop = step, progress, stop
+        self.inputs = DriverInputs(0.0, 0.0, 0.0)
+
+    def _apply(self, mbs, t: float, q, v):
+        state = self.vehicle.state(t, q, v)
+        self.inputs = self.driver(state, self.step)
+        self.vehicle.apply(mbs, t, q, v, self.inputs)
+        return state
+
+    def first_step(self, mbs) -> None:
+        """The loads of the first step (Exudyn calls the pre-step function only after it has
+        begun)."""
+        q0 = mbs.systemData.GetODE2Coordinates(configuration=exu.ConfigurationType.Initial)
+        v0 = mbs.systemData.GetODE2Coordinates_t(configuration=exu.ConfigurationType.Initial)
+        mbs.systemData.SetODE2Coordinates_t(v0)
+        self._apply(mbs, self.step, q0, v0)
+
+    def __call__(self, mbs, t: float) -> bool:
         q = mbs.systemData.GetODE2Coordinates()
         v = mbs.systemData.GetODE2Coordinates_t()
-        self.loads.apply(mbs, q, v, drive=None)
-        t_end = float(mbs.systemData.GetTime())
-        if rec.count and t_end > rec.time[rec.count - 1] + 1e-12 and rec.due(t_end):
-            self.loads.record(mbs, t_end, q, v)
+        t_start = t - self.step
+        state = self._apply(mbs, t, q, v)
+        if self.recorder.due(t_start):
+            self._record(mbs, t_start, q, v)
+        if self.progress is not None:
+            self.progress(t_start)
+        if self.stop is None:
+            return True
+        return not self.stop(t_start, state.speed_over_ground,
+                             self.inputs.brake > BRAKE_APPLIED)
 
-    def _result(self, rec: Recorder, wall: float, complete: bool) -> Result:
-        ds = tracked_channels(self.mbs, self.vehicle, rec, self.scenario.points)
-        ds.attrs.update(scenario=self.scenario.name, model=self.model.name)
-        kpis, notes = tracked_kpis(ds)
-        sim_time = float(rec.time[-1]) if rec.count else 0.0
-        stats = run_stats(self.mbs, sim_time, wall, self.scenario.solver.step)
-        return Result(ds, kpis, KPI_UNITS, stats, plot_tracked, complete, notes)
+    def _record(self, mbs, t: float, q, v) -> None:
+        self.recorder.store(t, q, v, mbs.systemData.GetODE2Coordinates_tt(),
+                            **self.vehicle.record(mbs))
+
+    def record_final(self, mbs) -> None:
+        """Record the state at the end of the run (the pre-step function records a step's
+        start only), with the loads evaluated as the next pre-step call would."""
+        rec = self.recorder
+        t_end = float(mbs.systemData.GetTime())
+        if rec.count and (t_end <= rec.time[rec.count - 1] + 1e-9 or rec.count == rec.time.size):
+            return
+        q = mbs.systemData.GetODE2Coordinates()
+        v = mbs.systemData.GetODE2Coordinates_t()
+        self._apply(mbs, t_end + self.step, q, v)
+        self._record(mbs, t_end, q, v)
+
+
+def open_scenario(name_or_path, overrides: list[str] | None = None,
+                  progress=None) -> Simulation:
+    """A Simulation of a scenario (built-in name or TOML path), 'key=value' overrides applied."""
+    from .scenario import load_scenario
+
+    return Simulation(*load_scenario(name_or_path, overrides), progress=progress)
+
+
+def open_model_at_rest(name_or_path, overrides: list[str] | None = None) -> Simulation:
+    """A Simulation holding a model at rest on level ground (for info, dae and keys)."""
+    from .scenario import scenario_at_rest
+
+    return Simulation(*scenario_at_rest(name_or_path, overrides))
+
+
+def run(name_or_path, overrides: list[str] | None = None, progress=None) -> Result:
+    """Load, build, solve and return the Result of any scenario."""
+    return open_scenario(name_or_path, overrides, progress).run()

@@ -41,6 +41,8 @@ SI_UNITS = {
     "pressure": "Pa",
     "power": "W",
     "frequency": "Hz",
+    "inverse_speed": "s/m",
+    "inverse_length": "1/m",
 }
 
 
@@ -251,6 +253,8 @@ AngularSpeed = Quantity("angular_speed")
 Pressure = Quantity("pressure")
 Power = Quantity("power")
 Frequency = Quantity("frequency")
+InverseSpeed = Quantity("inverse_speed")
+InverseLength = Quantity("inverse_length")
 
 
 def _triangle(moments: list[float]) -> list[float]:
@@ -276,3 +280,7 @@ def _ordered(window: list[float]) -> list[float]:
 
 TimeWindow = Annotated[list[Time], Field(min_length=2, max_length=2), AfterValidator(_ordered)]
 """[start, end] of a time window [s], start < end"""
+
+
+Point = Annotated[list[Length], Field(min_length=3, max_length=3)]
+"""a point (x, y, z) in the vehicle's design frame [m]"""

@@ -5,7 +5,7 @@ peak friction."""
 import numpy as np
 import pytest
 
-from vehdyn.simulations import open_scenario
+from vehdyn.simulation import open_scenario
 from vehdyn.tire.params import load_tire
 from vehdyn.tire.tmeasy import at_load
 

@@ -19,8 +19,8 @@ def test_info_reports_bodies_and_dof_counts():
     assert res.exit_code == 0, res.stdout
     d = _json(res)
     assert d["n_vehicle_bodies"] == 9
-    assert d["dof_split"] == {"chassis": 6, "front_suspension_and_steering": 3,
-                              "rear_suspension": 2, "wheels": 4}
+    # body; two McPherson travels, the rack, two trailing arms; wheel spins
+    assert d["dof_split"] == {"chassis": 6, "suspension_and_steering": 3 + 2, "wheels": 4}
     assert d["tyre_states"] == 8
     weight = d["total_mass"] * 9.81
     assert abs(sum(d["static_wheel_loads"].values()) / weight - 1.0) < 1e-6
@@ -50,12 +50,12 @@ def test_bad_car_input_is_one_line_with_exit_2():
 
 
 def test_torque_input_steers_the_car():
-    from vehdyn.simulations import open_scenario
+    from vehdyn.simulation import open_scenario
 
     res = open_scenario("sedan_straight_step_steer", [
         "driver.steering_mode=torque", "driver.steering_torque.shape=step",
         "driver.steering_torque.amplitude=3.0", "driver.steering_torque.start=0.0",
-        "solver.end_time=0.6", "initial_speed=15", "driver.speed_control.speed=15"]).run()
+        "solver.end_time=0.6", "initial_speed=15", "speed_control.speed=15"]).run()
     ds = res.data
     # the driver's torque turns the wheel left against the shaft and the aligning torque
     assert ds["steering.wheel_torque"].values[-1] == 3.0
@@ -72,9 +72,10 @@ def test_amplitude_without_shape_is_rejected():
 
 def test_unknown_tyre_names_the_model_key():
     res = runner.invoke(app, ["run", "sedan_straight_step_steer", "--set",
-                              "model.rear_wheels.tire=nosuch"])
+                              "model.axles.rear.wheel.tire=nosuch"])
     assert res.exit_code == 2
-    assert "rear_wheels.tire" in res.output and len(res.output.strip().splitlines()) == 1
+    assert "model.axles.1.wheel.tire" in res.output and "nosuch" in res.output
+    assert len(res.output.strip().splitlines()) == 1
 
 
 def test_a_run_ending_before_the_steering_step_keeps_its_result(tmp_path):

@@ -7,15 +7,15 @@ import pytest
 from scipy.optimize import fsolve
 from scipy.spatial.transform import Rotation
 
-from vehdyn.car_scenario import load_car_model
-from vehdyn.vehicles.car_kinematics import KinematicsRig
+from vehdyn.scenario import load_model
+from vehdyn.vehicles.car.kinematics import KinematicsRig
 
 TRAVELS = np.linspace(-0.06, 0.06, 7)
 
 
 @pytest.fixture(scope="module")
 def params():
-    return load_car_model("sedan")
+    return load_model("sedan")
 
 
 @pytest.fixture(scope="module")
@@ -85,7 +85,7 @@ def trailing_arm_pose(r, dz):
 def test_front_toe_camber_and_centre_path_match_the_geometry(params, rig):
     model = rig.travel_sweep(TRAVELS)
     for k, dz in enumerate(TRAVELS):
-        centre, axis = mcpherson_pose(params.front, dz)
+        centre, axis = mcpherson_pose(params.axle("front").suspension, dz)
         toe, camber = _toe_camber(axis)
         assert model.wheel_centre[k, 0] == pytest.approx(centre, abs=2e-5)
         assert model.toe[k, 0] == pytest.approx(toe, abs=1e-4)  # rad; rack compliance
@@ -98,7 +98,7 @@ def test_front_toe_camber_and_centre_path_match_the_geometry(params, rig):
 def test_rear_toe_camber_and_centre_path_match_the_geometry(params, rig):
     model = rig.travel_sweep(TRAVELS)
     for k, dz in enumerate(TRAVELS):
-        centre, axis = trailing_arm_pose(params.rear, dz)
+        centre, axis = trailing_arm_pose(params.axle("rear").suspension, dz)
         toe, camber = _toe_camber(axis)
         # 1e9 N/m actuators leave the centre a few micrometres off the target height
         assert model.wheel_centre[k, 2] == pytest.approx(centre, abs=2e-5)
@@ -112,14 +112,15 @@ def test_rear_toe_camber_and_centre_path_match_the_geometry(params, rig):
 def test_steering_ratio_matches_rack_and_tie_rod_geometry(params, rig):
     angle = np.radians(10.0)
     s = params.steering
-    direction = -1 if params.front.tie_rod_outer[0] < params.front.lower_ball_joint[0] else 1
+    front = params.axle("front").suspension
+    direction = -1 if front.tie_rod_outer[0] < front.lower_ball_joint[0] else 1
     toes = []
     for sign in (-1.0, 1.0):
         rack = direction * s.pinion_radius * sign * angle
-        _, axis = mcpherson_pose(params.front, 0.0, rack_shift=rack)
+        _, axis = mcpherson_pose(front, 0.0, rack_shift=rack)
         left = _toe_camber(axis)[0]
         # right wheel: mirror image with the rack moving the other way relative to it
-        _, axis_r = mcpherson_pose(params.front, 0.0, rack_shift=-rack)
+        _, axis_r = mcpherson_pose(front, 0.0, rack_shift=-rack)
         toes.append(0.5 * (left - _toe_camber(axis_r)[0]))
     expected = 2.0 * angle / (toes[1] - toes[0])
     assert rig.steering_ratio(angle) == pytest.approx(expected, rel=2e-3)
@@ -132,9 +133,9 @@ def test_pivot_bushing_deflects_by_its_compliance():
     from exudyn.itemInterface import LoadForceVector, MarkerBodyPosition
 
     k_radial, k_axial = 3e6, 1e6
-    params = load_car_model("sedan", [
-        f"rear.pivot_bushing={{radial_stiffness={k_radial}, axial_stiffness={k_axial}, "
-        "conical_stiffness=1e7}"])
+    params = load_model("sedan", [
+        f"axles.rear.suspension.pivot_bushing={{radial_stiffness={k_radial}, "
+        f"axial_stiffness={k_axial}, conical_stiffness=1e7}}"])
     rig = KinematicsRig(params)
     before = rig.solve().wheel_centre[0, 2]
     force = 1000.0
@@ -146,7 +147,8 @@ def test_pivot_bushing_deflects_by_its_compliance():
     mbs.SetObjectParameter(rig.car.restraint, "activeConnector", False)
     rig.actuators.set_active(mbs, True)
     shift = rig.solve().wheel_centre[0, 2] - before
-    a = np.subtract(params.rear.pivot_outer, params.rear.pivot_inner)
+    rear = params.axle("rear").suspension
+    a = np.subtract(rear.pivot_outer, rear.pivot_inner)
     a_y2 = (a[1] / np.linalg.norm(a)) ** 2
     expected = force * (a_y2 / k_axial + (1.0 - a_y2) / k_radial)
     assert shift[1] == pytest.approx(expected, rel=0.05)

@@ -11,10 +11,10 @@ Bump steer is included in the measured road-wheel angle.
 import numpy as np
 import pytest
 
-from vehdyn.simulations import open_scenario
+from vehdyn.simulation import open_scenario
 from vehdyn.tire.params import load_tire
 from vehdyn.tire.tmeasy import degressive
-from vehdyn.vehicles.car import corner_load_split, whole_car_cg
+from vehdyn.vehicles.car.assembly import rigid_car_wheel_loads, whole_car_cg
 
 pytestmark = pytest.mark.slow
 SPEED = 15.0  # m/s
@@ -23,10 +23,11 @@ SPEED = 15.0  # m/s
 def single_track_gain(params, speed, gravity=9.81):
     """Steady yaw rate per front road-wheel angle r/delta = v / (l + K v^2) [1/s]."""
     m, cg = whole_car_cg(params)
-    lf = params.front.wheel_centre[0] - cg[0]
-    lr = cg[0] - params.rear.wheel_centre[0]
-    fz = corner_load_split(params, gravity)
-    tf, tr = load_tire(params.front_wheels.tire), load_tire(params.rear_wheels.tire)
+    front, rear = params.axle("front"), params.axle("rear")
+    lf = front.x - cg[0]
+    lr = cg[0] - rear.x
+    fz = rigid_car_wheel_loads(params, gravity)
+    tf, tr = load_tire(front.wheel.tire), load_tire(rear.wheel.tire)
     cf = 2.0 * degressive(tuple(tf.lateral.dF0), fz[0] / tf.FzN)
     cr = 2.0 * degressive(tuple(tr.lateral.dF0), fz[2] / tr.FzN)
     k = m / (lf + lr) * (lr / cf - lf / cr)
@@ -42,11 +43,11 @@ def road_wheel_yaw_rate_gain(ds, window=0.5):
 
 def test_yaw_rate_gain_matches_the_single_track_model():
     sim = open_scenario("sedan_straight_step_steer", [
-        f"initial_speed={SPEED}", f"driver.speed_control.speed={SPEED}",
+        f"initial_speed={SPEED}", f"speed_control.speed={SPEED}",
         "driver.steering.amplitude='10 deg'", "driver.steering.start=0.5",
         "solver.end_time=3.0"])
     res = sim.run()
     gain = road_wheel_yaw_rate_gain(res.data)
     assert abs(res.data["chassis.ay"].values[-1]) < 1.0  # small lateral acceleration
-    assert gain == pytest.approx(single_track_gain(sim.params, SPEED), rel=0.05)
+    assert gain == pytest.approx(single_track_gain(sim.model, SPEED), rel=0.05)
     assert np.isfinite(gain)

@@ -2,8 +2,8 @@
 
 import pytest
 
-from vehdyn.simulations import open_model_at_rest
-from vehdyn.vehicles.car import corner_load_split
+from vehdyn.simulation import open_model_at_rest
+from vehdyn.vehicles.car.assembly import rigid_car_wheel_loads
 
 
 @pytest.fixture(scope="module")
@@ -15,18 +15,19 @@ def sim():
 
 def test_static_wheel_loads_sum_to_weight_and_split_by_the_cg(sim):
     loads = sim.static_wheel_loads()
-    weight = sim.params.total_mass * sim.scenario.gravity
+    weight = sim.model.total_mass * sim.scenario.gravity
     assert loads.sum() == pytest.approx(weight, rel=1e-6)
     # a rigid car with the whole car's CG: axle loads from the moment balance, halves per side
-    assert loads == pytest.approx(corner_load_split(sim.params, sim.scenario.gravity), rel=5e-3)
+    assert loads == pytest.approx(rigid_car_wheel_loads(sim.model, sim.scenario.gravity),
+                                  rel=5e-3)
     assert loads[0] == pytest.approx(loads[1], rel=1e-9)  # symmetric car
     assert loads[2] == pytest.approx(loads[3], rel=1e-9)
 
 
 def test_trimmed_preloads_hold_the_design_ride_height(sim):
-    assert max(abs(x) for x in sim.spring_extensions().values()) < 1e-4
+    assert max(abs(x) for x in sim.vehicle.spring_extensions(sim.mbs).values()) < 1e-4
     # spring preload ~ the corner's sprung load through the spring's lever
-    assert 0.5 < sim.preloads["FL"] / (sim.static_wheel_loads()[0]) < 1.2
+    assert 0.5 < sim.vehicle.car.preloads["FL"] / (sim.static_wheel_loads()[0]) < 1.2
 
 
 def test_dof_and_dae_residuals(sim):

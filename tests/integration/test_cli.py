@@ -54,8 +54,9 @@ def test_run_text_summary_and_csv(tmp_path):
 
 def test_scenario_given_as_a_path(tmp_path):
     scen = tmp_path / "s.toml"
-    scen.write_text(f'name = "mine"\nmodel = "{resolve_model("pt91")}"\n'
-                    '[speed_control]\nspeed = "2 km/h"\n[solver]\nend_time = "0.5 s"\n')
+    scen.write_text(f'kind = "tracked"\nname = "mine"\nmodel = "{resolve_model("pt91")}"\n'
+                    'initial_speed = "2 km/h"\n[speed_control]\nspeed = "2 km/h"\n'
+                    '[solver]\nend_time = "0.5 s"\n')
     res = invoke("run", str(scen), "--quiet", "--json")
     assert res.exit_code == 0, res.output
     assert json.loads(res.stdout)["kpis"]["mean_speed"] == pytest.approx(2 / 3.6, rel=0.02)

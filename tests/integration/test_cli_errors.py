@@ -115,7 +115,7 @@ def test_misspelled_names_and_keys_get_a_suggestion():
 
 def test_a_scenario_naming_a_missing_model_names_its_file_and_key(tmp_path):
     scen = tmp_path / "s.toml"
-    scen.write_text('name = "s"\nmodel = "pt19"\n[speed_control]\nspeed = 1.0\n')
+    scen.write_text('kind = "tracked"\nname = "s"\nmodel = "pt19"\n[speed_control]\nspeed = 1.0\n')
     line = one_error_line(invoke("run", str(scen)))
     assert f"{scen}: model: 'pt19'" in line and "did you mean 'pt91'" in line
 

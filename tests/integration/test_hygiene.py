@@ -7,12 +7,12 @@ import warnings
 
 import pytest
 
-from vehdyn.car_scenario import load_car_model
-from vehdyn.simulations import open_model_at_rest, open_scenario
+from vehdyn.scenario import load_model
+from vehdyn.simulation import open_model_at_rest, open_scenario
 from vehdyn.tire.params import load_tire
 from vehdyn.tire.rig import run_rig
-from vehdyn.vehicles.car_kinematics import KinematicsRig
-from vehdyn.vehicles.tracked_modal import tracked_modes
+from vehdyn.vehicles.car.kinematics import KinematicsRig
+from vehdyn.vehicles.tracked.modal import tracked_modes
 
 
 @pytest.mark.slow
@@ -20,7 +20,7 @@ def test_static_dynamic_modal_and_rig_solves_leave_the_working_folder_empty(tmp_
                                                                             monkeypatch):
     monkeypatch.chdir(tmp_path)
     open_scenario("sedan_step_steer_15", ["solver.end_time=2"]).run()  # static + dynamic
-    KinematicsRig(load_car_model("sedan", [])).solve()
+    KinematicsRig(load_model("sedan")).solve()
     run_rig(load_tire("passenger_225_40_R18"), fz=4000.0, speed=10.0, long_slip=0.05,
             slip_angle=0.0, end_time=0.05)
     tank = open_model_at_rest("pt91")
@@ -30,8 +30,8 @@ def test_static_dynamic_modal_and_rig_solves_leave_the_working_folder_empty(tmp_
     assert sorted(p.name for p in tmp_path.iterdir()) == []
 
 
-BUSHING = ("model.rear.pivot_bushing={radial_stiffness=3e6, axial_stiffness=1e6, "
-           "conical_stiffness=1e7}")
+BUSHING = ("model.axles.rear.suspension.pivot_bushing={radial_stiffness=3e6, "
+           "axial_stiffness=1e6, conical_stiffness=1e7}")
 
 
 def test_the_vehicles_are_built_without_deprecated_exudyn_arguments():

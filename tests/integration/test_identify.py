@@ -4,7 +4,7 @@ changed steering ratio and yaw inertia, plus noise; the fit starts from the nomi
 import numpy as np
 import pytest
 
-from vehdyn.simulations import open_scenario
+from vehdyn.simulation import open_scenario
 from vehdyn.validation.case import load_case
 from vehdyn.validation.identify import identify
 

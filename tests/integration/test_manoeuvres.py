@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from vehdyn.simulations import open_scenario
+from vehdyn.simulation import open_scenario
 
 pytestmark = pytest.mark.slow
 
@@ -186,7 +186,7 @@ def test_obstacle_under_the_left_wheels_loads_the_left_side_and_rolls_the_body()
 @pytest.mark.parametrize("speed, end", [(70, 6.0), (60, 7.2)])
 def test_the_closed_loop_driver_gets_through_iso_3888_2_without_touching_a_cone(speed, end):
     _, res = run("sedan_double_lane_change", f"initial_speed='{speed} km/h'",
-                 f"driver.speed_control.speed='{speed} km/h'", f"solver.end_time={end}")
+                 f"speed_control.speed='{speed} km/h'", f"solver.end_time={end}")
     k = res.kpis
     assert k.cones_hit == 0 and k.lanes_missed == 0
     assert k.entry_speed == pytest.approx(speed / 3.6, rel=0.01)

@@ -10,7 +10,7 @@ import matplotlib.figure
 import numpy as np
 import pytest
 
-from vehdyn.simulations import open_scenario
+from vehdyn.simulation import open_scenario
 from vehdyn.tire.params import load_tire
 from vehdyn.tire.plots import plot_curves
 

@@ -15,7 +15,7 @@ def _energy_variation(extra):
     scenario, model = scenario_at_rest("pt91", UNDAMPED + extra)
     sim = Simulation(scenario, model)
     result = sim.run()
-    energy = mechanical_energy(sim, sim.loads.recorder)
+    energy = mechanical_energy(sim, sim.recorder)
     oscillation = 0.5 * model.hull.mass_total * 0.1**2  # initial kinetic energy [J]
     return (energy.max() - energy.min()) / oscillation, result
 

@@ -18,8 +18,8 @@ from exudyn.utilities import MarkerBodyRigid, RigidBodyInertia, TorsionalSpringD
 
 from vehdyn.analysis.modal import system_modes
 from vehdyn.core.solver import static_settings
-from vehdyn.simulations import open_model_at_rest
-from vehdyn.vehicles.tracked_modal import (
+from vehdyn.simulation import open_model_at_rest
+from vehdyn.vehicles.tracked.modal import (
     hand_calculation,
     station_rates,
     tracked_modes,

@@ -8,24 +8,34 @@ from pydantic import ValidationError
 from vehdyn.components.brakes import BrakeParameters, brake_torque, brake_torque_capacities
 
 P = BrakeParameters(max_total_torque="8 kN*m")
+SIDES = (1, -1, 1, -1)
+
+
+def shares(front: float) -> tuple[float, ...]:
+    """Per-wheel shares of a two-axle car with `front` of the torque on the front axle."""
+    return (front / 2, front / 2, (1 - front) / 2, (1 - front) / 2)
 
 
 def test_distribution_sums_to_the_pedal_share_of_the_maximum():
-    fl, fr, rl, rr = brake_torque_capacities(P, 0.5)
+    fl, fr, rl, rr = brake_torque_capacities(P, 0.5, shares(0.65), SIDES)
     assert fl + fr + rl + rr == pytest.approx(4000.0)
     assert fl + fr == pytest.approx(0.65 * 4000.0)
     assert fl == fr and rl == rr
 
 
+def test_three_axles_share_as_given():
+    caps = brake_torque_capacities(P, 1.0, (0.2, 0.2, 0.15, 0.15, 0.15, 0.15), (1, -1) * 3)
+    assert sum(caps) == pytest.approx(8000.0) and caps[0] == pytest.approx(1600.0)
+
+
 def test_pedal_is_clipped():
-    assert sum(brake_torque_capacities(P, 1.5)) == pytest.approx(8000.0)
-    assert brake_torque_capacities(P, -0.2) == (0.0, 0.0, 0.0, 0.0)
+    assert sum(brake_torque_capacities(P, 1.5, shares(0.65), SIDES)) == pytest.approx(8000.0)
+    assert brake_torque_capacities(P, -0.2, shares(0.65), SIDES) == [0.0, 0.0, 0.0, 0.0]
 
 
 def test_asymmetric_side_factors():
-    p = BrakeParameters(max_total_torque=8000.0, front_share=0.6, left_factor=0.5,
-                        right_factor=1.2)
-    fl, fr, rl, rr = brake_torque_capacities(p, 1.0)
+    p = BrakeParameters(max_total_torque=8000.0, left_factor=0.5, right_factor=1.2)
+    fl, fr, rl, rr = brake_torque_capacities(p, 1.0, shares(0.6), SIDES)
     assert fl == pytest.approx(0.5 * 2400.0) and fr == pytest.approx(1.2 * 2400.0)
     assert rl == pytest.approx(0.5 * 1600.0) and rr == pytest.approx(1.2 * 1600.0)
 
@@ -65,7 +75,7 @@ def test_validation():
     with pytest.raises(ValidationError):
         BrakeParameters(max_total_torque=0.0)
     with pytest.raises(ValidationError):
-        BrakeParameters(max_total_torque=1.0, front_share=1.1)
+        BrakeParameters(max_total_torque=1.0, front_share=0.6)  # axles hold the shares
     with pytest.raises(ValidationError):
         BrakeParameters(max_total_torque=1.0, left_factor=-0.1)
     with pytest.raises(ValidationError):

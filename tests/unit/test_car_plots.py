@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from vehdyn.analysis.car_plots import closest_approach, footprint_outline, nearest_footprint_point
+from vehdyn.vehicles.car.plots import closest_approach, footprint_outline, nearest_footprint_point
 
 FOOTPRINT = (2.0, 1.0, 2.0)  # 2 m ahead of the CG, 1 m behind, 2 m wide
 

@@ -23,9 +23,13 @@ ENGINE = EngineParameters(
     drag_torque="30 N*m", time_constant="0.2 s", idle_speed="800 rpm", max_speed="6500 rpm")
 
 
-def _driveline(layout, **kw):
-    return DrivelineParameters(layout=layout, engine=ENGINE, gear_ratio=2.0,
-                               final_drive_ratio=3.5, **kw)
+def _driveline(**kw):
+    return DrivelineParameters(engine=ENGINE, gear_ratio=2.0, final_drive_ratio=3.5, **kw)
+
+
+LAYOUTS = {"front": (0.5, 0.5, 0.0, 0.0), "rear": (0.0, 0.0, 0.5, 0.5),
+           "all": (0.2, 0.2, 0.3, 0.3)}
+"""wheel shares FL FR RL RR of the engine torque (an axle's drive_share, halved)"""
 
 
 def test_table_reads_unit_strings():
@@ -73,45 +77,47 @@ def test_first_order_lag_reaches_63_percent_after_one_time_constant():
 
 @pytest.mark.parametrize("layout", ["front", "rear", "all"])
 def test_torque_balance(layout):
-    p = _driveline(layout)
-    t = wheel_drive_torques(p, 200.0)
+    p = _driveline()
+    t = wheel_drive_torques(p, 200.0, LAYOUTS[layout])
     assert sum(t) == pytest.approx(200.0 * 2.0 * 3.5 * 0.95, rel=1e-12)
     # overrun: no efficiency applied
-    assert sum(wheel_drive_torques(p, -30.0)) == pytest.approx(-30.0 * 7.0, rel=1e-12)
+    assert sum(wheel_drive_torques(p, -30.0, LAYOUTS[layout])) == pytest.approx(-30.0 * 7.0,
+                                                                               rel=1e-12)
 
 
 def test_open_differentials_split_equally_left_right():
-    fl, fr, rl, rr = wheel_drive_torques(_driveline("front"), 100.0)
+    fl, fr, rl, rr = wheel_drive_torques(_driveline(), 100.0, LAYOUTS["front"])
     assert fl == fr > 0.0 and rl == rr == 0.0
-    fl, fr, rl, rr = wheel_drive_torques(_driveline("rear"), 100.0)
+    fl, fr, rl, rr = wheel_drive_torques(_driveline(), 100.0, LAYOUTS["rear"])
     assert rl == rr > 0.0 and fl == fr == 0.0
 
 
 def test_all_wheel_split():
-    fl, fr, rl, rr = wheel_drive_torques(_driveline("all", front_share=0.3), 100.0)
+    fl, fr, rl, rr = wheel_drive_torques(_driveline(), 100.0, (0.15, 0.15, 0.35, 0.35))
     total = 100.0 * 7.0 * 0.95
     assert fl == fr == pytest.approx(0.15 * total)
     assert rl == rr == pytest.approx(0.35 * total)
-    assert _driveline("all").front_share == 0.4
 
 
 def test_engine_speed_from_wheel_speeds():
     w = (10.0, 12.0, 20.0, 24.0)
-    assert engine_speed(_driveline("front"), w) == pytest.approx(7.0 * 11.0)
-    assert engine_speed(_driveline("rear"), w) == pytest.approx(7.0 * 22.0)
-    assert engine_speed(_driveline("all", front_share=0.5), w) == pytest.approx(7.0 * 16.5)
-    assert engine_speed(_driveline("all", front_share=0.4), w) == pytest.approx(
+    p = _driveline()
+    assert engine_speed(p, w, LAYOUTS["front"]) == pytest.approx(7.0 * 11.0)
+    assert engine_speed(p, w, LAYOUTS["rear"]) == pytest.approx(7.0 * 22.0)
+    assert engine_speed(p, w, (0.25,) * 4) == pytest.approx(7.0 * 16.5)
+    assert engine_speed(p, w, (0.2, 0.2, 0.3, 0.3)) == pytest.approx(
         7.0 * (0.4 * 11.0 + 0.6 * 22.0))
 
 
-@given(layout=st.sampled_from(["front", "rear", "all"]), share=st.floats(0.0, 1.0),
-       te=st.floats(1.0, 400.0),
-       w=st.tuples(*[st.floats(-50.0, 200.0)] * 4))
-def test_power_at_the_wheels_is_engine_power_times_efficiency(layout, share, te, w):
-    """Kinematics and torque split are consistent: sum T_i w_i = eta T_e w_e."""
-    p = _driveline(layout, front_share=share)
-    wheels = sum(t * s for t, s in zip(wheel_drive_torques(p, te), w, strict=True))
-    assert wheels == pytest.approx(0.95 * te * engine_speed(p, w), rel=1e-9, abs=1e-6)
+@given(share=st.floats(0.0, 1.0), te=st.floats(1.0, 400.0),
+       w=st.tuples(*[st.floats(-50.0, 200.0)] * 6))
+def test_power_at_the_wheels_is_engine_power_times_efficiency(share, te, w):
+    """Kinematics and torque split are consistent: sum T_i w_i = eta T_e w_e (three axles)."""
+    p = _driveline()
+    shares = (share / 2, share / 2, (1 - share) / 4, (1 - share) / 4, (1 - share) / 4,
+              (1 - share) / 4)
+    wheels = sum(t * s for t, s in zip(wheel_drive_torques(p, te, shares), w, strict=True))
+    assert wheels == pytest.approx(0.95 * te * engine_speed(p, w, shares), rel=1e-9, abs=1e-6)
 
 
 def test_validation():
@@ -129,8 +135,8 @@ def test_validation():
     with pytest.raises(ValidationError, match="max_speed"):
         EngineParameters(torque_curve=rows, time_constant=0.1, idle_speed=80.0, max_speed=50.0)
     with pytest.raises(ValidationError):
-        _driveline("middle")
+        _driveline(layout="rear")  # the axles hold the drive shares
     with pytest.raises(ValidationError):
-        _driveline("rear", efficiency=1.2)
+        _driveline(efficiency=1.2)
     with pytest.raises(ValidationError):
-        _driveline("rear", clutch=True)
+        _driveline(clutch=True)

@@ -8,8 +8,10 @@ import pandas as pd
 import pytest
 import xarray as xr
 
-from vehdyn.analysis.car_kpis import KPI_UNITS
-from vehdyn.analysis.manoeuvre_kpis import (
+from vehdyn.results import Result
+from vehdyn.scenario import load_scenario
+from vehdyn.vehicles.car.common_kpis import KPI_UNITS
+from vehdyn.vehicles.car.kpis import (
     BRAKING_UNITS,
     CIRCLE_UNITS,
     COURSE_UNITS,
@@ -18,15 +20,12 @@ from vehdyn.analysis.manoeuvre_kpis import (
     STRAIGHT_UNITS,
     manoeuvre_kpis,
 )
-from vehdyn.analysis.tracked_kpis import KPI_UNITS as TRACKED_UNITS
-from vehdyn.analysis.tracked_kpis import tracked_kpis
-from vehdyn.car_scenario import load_car_scenario
-from vehdyn.resources import resolve_scenario
-from vehdyn.results import Result
+from vehdyn.vehicles.tracked.kpis import KPI_UNITS as TRACKED_UNITS
+from vehdyn.vehicles.tracked.kpis import tracked_kpis
 
 
 def scenario(name, *overrides):
-    return load_car_scenario(resolve_scenario(name), list(overrides), [])
+    return load_scenario(name, list(overrides))
 
 
 def channels(t, speed=20.0, ay=None, wheel_angle=None, brake=None, yaw_rate=None):

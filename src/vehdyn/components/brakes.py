@@ -1,15 +1,15 @@
 """Friction brakes: pedal to torque capacity per wheel, and a regularised Coulomb brake torque.
 
-The pedal sets a torque capacity per wheel from a fixed front/rear distribution and per-side
-factors (for asymmetric braking experiments). The brake torque opposes the spin of the wheel
-relative to its carrier:
+The pedal sets a torque capacity per wheel from the axles' fixed brake_share (halved between an
+axle's wheels) and per-side factors (for asymmetric braking experiments). The brake torque
+opposes the spin of the wheel relative to its carrier:
 
     T = -C sat(omega_rel / omega_lock),   sat(x) = clip(x, -1, 1)
 
 The linear band |omega_rel| < omega_lock stands in for static friction: a held wheel creeps
 slowly instead of sticking, which keeps the torque a continuous function of the spin and lets the
 caller linearise it (the derivative is returned for an implicit treatment of the stiff band).
-No ABS. Wheel order is (FL, FR, RL, RR).
+No ABS.
 """
 
 from __future__ import annotations
@@ -23,12 +23,10 @@ from ..units import AngularSpeed, Dimensionless, Torque
 
 
 class BrakeParameters(Strict):
-    """Brake system of the four wheels."""
+    """Brake system of all wheels (the axles' brake_share distribute the torque)."""
 
     max_total_torque: Annotated[Torque, Field(gt=0.0)]
-    """sum of the four brake torques at full pedal [N*m]"""
-    front_share: Annotated[Dimensionless, Field(ge=0.0, le=1.0)] = 0.65
-    """share of the brake torque on the front axle [-]"""
+    """sum of all brake torques at full pedal [N*m]"""
     left_factor: Annotated[Dimensionless, Field(ge=0.0)] = 1.0
     """multiplier on the left brakes [-]"""
     right_factor: Annotated[Dimensionless, Field(ge=0.0)] = 1.0
@@ -37,19 +35,20 @@ class BrakeParameters(Strict):
     """relative spin below which the torque falls linearly to zero (static friction) [rad/s]"""
 
 
-def brake_torque_capacities(params: BrakeParameters,
-                            pedal: float) -> tuple[float, float, float, float]:
-    """Brake torque capacities (FL, FR, RL, RR) [N*m] for a pedal position.
+def brake_torque_capacities(params: BrakeParameters, pedal: float, shares,
+                            sides) -> list[float]:
+    """Brake torque capacity of each wheel [N*m] for a pedal position.
 
     Args:
         params: brake parameters
         pedal: pedal position, clipped to [0, 1] [-]
+        shares: share of the total brake torque of each wheel (sum 1) [-]
+        sides: +1 (left) or -1 (right) of each wheel
     """
     pedal = min(max(pedal, 0.0), 1.0)
-    front = 0.5 * pedal * params.max_total_torque * params.front_share
-    rear = 0.5 * pedal * params.max_total_torque - front
-    return (front * params.left_factor, front * params.right_factor,
-            rear * params.left_factor, rear * params.right_factor)
+    total = pedal * params.max_total_torque
+    return [total * share * (params.left_factor if side > 0 else params.right_factor)
+            for share, side in zip(shares, sides, strict=True)]
 
 
 def brake_torque(capacity: float, relative_spin: float,

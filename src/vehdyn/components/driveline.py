@@ -14,22 +14,22 @@ engine there).
 Driveline (Wong, Theory of Ground Vehicles, sec. 3.3; Rill, Road Vehicle Dynamics, ch. 9):
 the total ratio is i = gear_ratio final_drive_ratio, the torque at the wheels is
 T_e i eta while the engine drives (T_e > 0) and T_e i in overrun (losses in overrun neglected,
-i.e. the drag torque is taken as seen through a lossless driveline). Open differentials split the
-torque equally left/right; for "all" an open centre differential sends the fixed share s =
-front_share to the front axle. Kinematics consistent with that split (power in = power out for
-eta = 1):
+i.e. the drag torque is taken as seen through a lossless driveline). Open differentials send a
+fixed share s_w of the torque to each wheel (an axle's drive_share, halved between its wheels:
+open axle and centre differentials). Kinematics consistent with that split (power in = power out
+for eta = 1):
 
-    omega_e = i (s omega_front + (1 - s) omega_rear),  omega_axle = mean of its two wheels,
+    omega_e = i sum_w s_w omega_w,
 
-with s = 1 for "front" and s = 0 for "rear". For s = 0.5 (a bevel centre differential with equal
-ratios) this is the plain mean of the axle means. Wheel order is (FL, FR, RL, RR).
+so for one driven axle the engine turns with the mean of its wheels, and for two axles with
+shares 0.5 (a bevel centre differential with equal ratios) with the mean of the axle means.
 """
 
 from __future__ import annotations
 
 from bisect import bisect_right
 from operator import itemgetter
-from typing import Annotated, Literal
+from typing import Annotated
 
 from pydantic import BeforeValidator, Field, model_validator
 
@@ -84,10 +84,8 @@ class EngineParameters(Strict):
 
 
 class DrivelineParameters(Strict):
-    """Engine, engaged gear and the differentials."""
+    """Engine, engaged gear and the differentials (the axles' drive_share split the torque)."""
 
-    layout: Literal["front", "rear", "all"]
-    """driven axles"""
     engine: EngineParameters
     gear_ratio: Annotated[Dimensionless, Field(gt=0.0)]
     """ratio of the engaged gear, engine speed over gearbox output speed [-]"""
@@ -95,22 +93,11 @@ class DrivelineParameters(Strict):
     """axle ratio [-]"""
     efficiency: Annotated[Dimensionless, Field(gt=0.0, le=1.0)] = 0.95
     """driveline efficiency while the engine drives [-]"""
-    front_share: Annotated[Dimensionless, Field(ge=0.0, le=1.0)] = 0.4
-    """for layout "all": share of the torque sent to the front axle [-]"""
 
     @property
     def total_ratio(self) -> float:
         """gear_ratio times final_drive_ratio [-]"""
         return self.gear_ratio * self.final_drive_ratio
-
-    @property
-    def axle_share(self) -> float:
-        """Share of the torque going to the front axle for this layout [-]."""
-        if self.layout == "front":
-            return 1.0
-        if self.layout == "rear":
-            return 0.0
-        return self.front_share
 
 
 def engine_target_torque(engine: EngineParameters, throttle: float, speed: float) -> float:
@@ -139,31 +126,27 @@ def engine_torque_rate(torque: float, target: float, time_constant: float) -> fl
     return (target - torque) / time_constant
 
 
-def engine_speed(params: DrivelineParameters,
-                 wheel_speeds: tuple[float, float, float, float]) -> float:
+def engine_speed(params: DrivelineParameters, wheel_speeds, shares) -> float:
     """Engine speed [rad/s] from the wheel spin rates through open differentials.
 
     Args:
         params: driveline parameters
-        wheel_speeds: spin rates (FL, FR, RL, RR) [rad/s]
+        wheel_speeds: spin rate of each wheel [rad/s]
+        shares: share of the engine torque of each wheel (sum 1) [-]
     """
-    fl, fr, rl, rr = wheel_speeds
-    s = params.axle_share
-    # weights of the axle means equal the torque shares, so power is conserved
-    differential_input = 0.5 * (s * (fl + fr) + (1.0 - s) * (rl + rr))
-    return params.total_ratio * differential_input
+    # weights equal to the torque shares: power is conserved
+    return params.total_ratio * sum(s * w for s, w in zip(shares, wheel_speeds, strict=True))
 
 
-def wheel_drive_torques(params: DrivelineParameters,
-                        engine_torque: float) -> tuple[float, float, float, float]:
-    """Drive torques on the wheels (FL, FR, RL, RR) [N*m], positive = driving forwards.
+def wheel_drive_torques(params: DrivelineParameters, engine_torque: float,
+                        shares) -> list[float]:
+    """Drive torque on each wheel [N*m], positive = driving forwards.
 
     Args:
         params: driveline parameters
         engine_torque: engine torque state [N*m]; eta applies only when it is positive
+        shares: share of the engine torque of each wheel (sum 1) [-]
     """
     eta = params.efficiency if engine_torque > 0.0 else 1.0
     total = engine_torque * params.total_ratio * eta
-    front = 0.5 * params.axle_share * total
-    rear = 0.5 * total - front
-    return front, front, rear, rear
+    return [total * s for s in shares]

@@ -2,7 +2,7 @@
 pinion, optional power assist.
 
 - The rack is a body sliding along the car body's y axis (prismatic joint); the tie rods of the
-  McPherson corners attach to it.
+  steered axles attach to it.
 - The steering wheel is one rotational coordinate relative to the body (its inertia coupling
   with the body's rotation is neglected, a small-inertia simplification as in seed 000).
 - The shaft is a torsional spring-damper between the steering-wheel angle and the pinion angle
@@ -19,6 +19,7 @@ pinion angle to rack travel so that this holds for the tie-rod geometry.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Annotated
 
 from exudyn.itemInterface import (
     LoadCoordinate,
@@ -30,10 +31,41 @@ from exudyn.itemInterface import (
     ObjectConnectorCoordinateSpringDamperExt,
     ObjectRotationalMass1D,
 )
+from pydantic import Field
 
+from ..config import Strict
 from ..core.assembly import Body, add_prismatic, add_rigid_body, body_inertia
 from ..core.assembly import relative_translation_marker as rel_marker
-from ..vehicles.car_params import SteeringParameters
+from ..units import (
+    Damping,
+    Inertia,
+    Length,
+    Mass,
+    Point,
+    Real,
+    TorsionalDamping,
+    TorsionalStiffness,
+)
+
+
+class SteeringParameters(Strict):
+    """Steering wheel, flexible steering shaft, rack and pinion, optional power assist."""
+
+    pinion_radius: Annotated[Length, Field(gt=0.0)]
+    """rack travel per pinion angle [m/rad]"""
+    rack_position: Point
+    """a point on the rack axis (the rack slides along y) [m]"""
+    rack_mass: Annotated[Mass, Field(gt=0.0)] = 3.0
+    steering_wheel_inertia: Annotated[Inertia, Field(gt=0.0)] = 0.04
+    """steering wheel with the upper column [kg*m^2]"""
+    shaft_stiffness: Annotated[TorsionalStiffness, Field(gt=0.0)] = 1500.0
+    """torsional stiffness of the steering shaft incl. torsion bar of a power unit [N*m/rad]"""
+    shaft_damping: Annotated[TorsionalDamping, Field(ge=0.0)] = 2.0
+    rack_damping: Annotated[Damping, Field(ge=0.0)] = 500.0
+    """viscous friction of the rack in its housing [N*s/m]"""
+    power_assist_gain: Annotated[Real, Field(ge=0.0)] = 0.0
+    """assist torque at the pinion per shaft torque [-] (0: manual steering)"""
+
 
 
 @dataclass
@@ -87,7 +119,3 @@ def build_steering(mbs, chassis: Body, params: SteeringParameters, direction: in
     assist = mbs.AddLoad(LoadCoordinate(markerNumber=rack_marker, load=0.0))
     return Steering(params, rack, rack_marker, node, shaft, angle, torque, assist, direction)
 
-
-def pinion_to_rack(steering: Steering, pinion_angle: float) -> float:
-    """Rack travel along body y [m] for a pinion angle [rad]."""
-    return steering.direction * steering.params.pinion_radius * pinion_angle

@@ -19,6 +19,13 @@ from exudyn.rigidBodyUtilities import RigidBodyInertia
 
 NODE_TYPE = exu.NodeType.RotationRotationVector
 
+TRANSLATION = np.arange(3)
+"""offsets of a rigid-body node's displacement x, y, z [m] in the ODE2 vector (its velocity:
+the global velocity [m/s])"""
+ROTATION = np.arange(3, 6)
+"""offsets of its rotation vector [rad] (its velocity: the angular velocity in the body
+frame [rad/s])"""
+
 
 @dataclass(frozen=True)
 class Body:

@@ -39,9 +39,15 @@ class GroundSprings:
                 damping=np.zeros((6, 6)), offset=[*map(float, pos), 0.0, 0.0, 0.0],
                 activeConnector=False)))
         n = len(self.items)
-        self.stiffness = np.full((n, 3, 3), np.nan)
-        self.damping = np.full((n, 3, 3), np.nan)
+        self.stiffness = np.zeros((n, 3, 3))
+        self.damping = np.zeros((n, 3, 3))
         self.offset = np.asarray(positions, float).copy()
+        self._written = np.zeros(n, bool)  # rows Exudyn holds (the tangents above) for
+
+    def invalidate(self) -> None:
+        """Make the next update rewrite every spring (e.g. after another element changed
+        them for a static solve)."""
+        self._written[:] = False
 
     def set_active(self, mbs, active: bool) -> None:
         """Switch all springs on (dynamic run) or off (e.g. a static solve)."""
@@ -51,7 +57,8 @@ class GroundSprings:
     def update(self, mbs, stiffness: np.ndarray, damping: np.ndarray, pos: np.ndarray) -> None:
         """Rewrite the springs whose tangents changed by more than 10 %; their offset moves to
         the current position pos (n, 3) [m] (keeps K (x - x_off) small)."""
-        changed = _changed(stiffness, self.stiffness) | _changed(damping, self.damping)
+        changed = (_changed(stiffness, self.stiffness) | _changed(damping, self.damping)
+                   | ~self._written)
         for i in np.flatnonzero(changed):
             item = self.items[i]
             mbs.SetObjectParameter(item, "stiffness", _six(stiffness[i]))
@@ -60,6 +67,7 @@ class GroundSprings:
             self.stiffness[i] = stiffness[i]
             self.damping[i] = damping[i]
             self.offset[i] = pos[i]
+            self._written[i] = True
 
     def spring_forces(self, pos: np.ndarray, vel: np.ndarray) -> np.ndarray:
         """Forces of the native springs on the points -K (x - x_off) - D v (n, 3) [N]."""
@@ -80,7 +88,7 @@ def _six(block: np.ndarray) -> np.ndarray:
 
 
 def _changed(new: np.ndarray, old: np.ndarray, rel: float = 0.1) -> np.ndarray:
-    """Rows whose matrix differs by more than rel of its largest entry (or was never set)."""
+    """Rows whose matrix differs by more than rel of its largest entry."""
     new2, old2 = new.reshape(len(new), -1), old.reshape(len(old), -1)
     scale = np.maximum(np.abs(new2).max(axis=1), 1e-12)
     diff = np.abs(new2 - old2).max(axis=1)

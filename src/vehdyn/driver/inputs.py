@@ -10,7 +10,8 @@ class VehicleState(NamedTuple):
 
     Attributes:
         time [s]; x, y: CG position [m]; yaw [rad]; vx, vy: CG velocity in the vehicle frame
-        [m/s]; yaw_rate [rad/s]; steering_wheel_angle [rad]
+        [m/s]; yaw_rate [rad/s]; steering_wheel_angle [rad]; speed_over_ground: CG speed in
+        the road plane (global x-y) [m/s]
     """
 
     time: float
@@ -21,6 +22,7 @@ class VehicleState(NamedTuple):
     vy: float
     yaw_rate: float
     steering_wheel_angle: float
+    speed_over_ground: float = float("nan")
 
 
 class DriverInputs(NamedTuple):

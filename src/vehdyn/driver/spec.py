@@ -1,8 +1,9 @@
-"""The driver of a car scenario: open-loop steering or a path follower, pedals from signals
-or a speed controller."""
+"""The driver of a scenario: open-loop steering or a path follower, pedals from signals or the
+scenario's speed controller."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Literal
 
 from pydantic import model_validator
@@ -27,8 +28,6 @@ class DriverSpec(Strict):
     """closed-loop steering on a reference path (angle mode)"""
     throttle: PedalSignal = PedalSignal()
     brake: PedalSignal = PedalSignal()
-    speed_control: SpeedControl | None = None
-    """when given, throttle and brake come from the controller until the brake signal acts"""
 
     @model_validator(mode="after")
     def _one_steering_source(self):
@@ -40,23 +39,33 @@ class DriverSpec(Strict):
         return self
 
 
+@dataclass(frozen=True)
+class DriverView:
+    """What the driver knows of the vehicle: wheelbase [m], footprint (body reach ahead of
+    and behind the CG, width) [m], and its single-track model (None: the preview law is not
+    available for this vehicle)."""
+
+    wheelbase: float
+    footprint: tuple[float, float, float]
+    model: SingleTrack | None = None
+
+
 class DriverRun:
-    """Callable driver of one run: the spec plus controller states.
+    """Callable driver of one run: the spec, the speed controller and their states.
 
     Args:
-        spec: the driver; wheelbase [m] and footprint (body reach ahead of and behind the
-        CG, width) [m] of the car, for the path follower; step: time step [s];
-        model: the driver's single-track model of the car (preview law)
+        spec: the driver; speed_control: the scenario's speed controller (or None)
+        view: what the driver knows of the vehicle; step: time step [s]
     """
 
-    def __init__(self, spec: DriverSpec, wheelbase: float = 2.8,
-                 footprint: tuple[float, float, float] = (2.2, 2.3, 1.8), step: float = 1e-3,
-                 model: SingleTrack | None = None):
+    def __init__(self, spec: DriverSpec, speed_control: SpeedControl | None,
+                 view: DriverView, step: float):
         self.spec = spec
+        self.speed_control = speed_control
         self.steering_mode = spec.steering_mode
-        self._speed = PISpeedController(spec.speed_control) if spec.speed_control else None
-        self.lateral = (PathFollower(spec.path_following, wheelbase, footprint, step, model)
-                        if spec.path_following else None)
+        self._speed = PISpeedController(speed_control) if speed_control else None
+        self.lateral = (PathFollower(spec.path_following, view.wheelbase, view.footprint,
+                                     step, view.model) if spec.path_following else None)
         self.distance = 0.0
 
     @property
@@ -75,7 +84,7 @@ class DriverRun:
         """True when the speed controller, not a pedal signal, works the pedals at t = 0."""
         s = self.spec
         return (self._speed is not None and s.brake(0.0) <= 0.01
-                and s.speed_control.release_distance != 0.0)
+                and self.speed_control.release_distance != 0.0)
 
     def start_speed_controller_at(self, throttle: float) -> None:
         """Start the speed controller in the steady state of `throttle` [-] (no-op without
@@ -92,7 +101,7 @@ class DriverRun:
         self.distance += abs(state.vx) * dt
         brake = s.brake(t)
         if self._speed is not None and brake <= 0.01:  # a replayed residual pressure aside
-            release = s.speed_control.release_distance
+            release = self.speed_control.release_distance
             if release is not None and self.distance >= release:
                 return DriverInputs(steer, 0.0, 0.0)
             throttle, brake = self._speed(t, state.vx, dt)

@@ -7,7 +7,7 @@ from typing import Annotated
 from pydantic import Field
 
 from ..config import Strict
-from ..units import Dimensionless, Length, Real, Speed
+from ..units import Dimensionless, InverseLength, InverseSpeed, Length, Speed
 from .signals import SpeedSignal
 
 
@@ -18,10 +18,10 @@ class SpeedControl(Strict):
     """target speed [m/s]"""
     profile: SpeedSignal | None = None
     """target speed over time instead of the constant `speed` (e.g. a ramp, a table) [m/s]"""
-    proportional_gain: Annotated[Real, Field(ge=0.0)] = 0.5
-    """pedal per speed error [s/m]"""
-    integral_gain: Annotated[Real, Field(ge=0.0)] = 0.2
-    """pedal per integrated speed error [1/m]"""
+    proportional_gain: Annotated[InverseSpeed, Field(ge=0.0)] = 0.5
+    """demand (pedal) per speed error [s/m]"""
+    integral_gain: Annotated[InverseLength, Field(ge=0.0)] = 0.2
+    """demand (pedal) per integrated speed error [1/m]"""
     brake_below: Annotated[Dimensionless, Field(le=0.0)] = -0.05
     """controller outputs below this use the brake instead of the throttle [-]"""
     release_distance: Annotated[Length, Field(ge=0.0)] | None = None

@@ -121,6 +121,12 @@ class TireSet:
         self.outputs: TireOutputs | None = None
         self._idx = None
 
+    @property
+    def unloaded_radii(self) -> np.ndarray:
+        """Unloaded radius r0 of each wheel's tyre [m]."""
+        return np.broadcast_to(np.asarray(self.tire.unloaded_radius, float),
+                               (len(self.wheels),)).copy()
+
     def bind(self, mbs) -> None:
         """Read coordinate indices (after Assemble) and switch the vertical springs on."""
         self._idx = np.array([mbs.GetNodeODE2Index(w.node) for w in self.wheels])
@@ -149,7 +155,7 @@ class TireSet:
         free = np.column_stack([p[:, 0], p[:, 1], self.road.height(p[:, 0], p[:, 1])]) \
             + n * np.broadcast_to(np.asarray(self.tire.unloaded_radius, float), (len(p),))[:, None]
         nn = np.einsum("ni,nj->nij", n, n)
-        self.springs.stiffness[:] = np.nan  # force a rewrite
+        self.springs.invalidate()
         self.springs.update(mbs, self._cz * nn, 0.0 * nn, free)
         for load in self.force_loads + self.torque_loads:
             mbs.SetLoadParameter(load, "loadVector", [0.0, 0.0, 0.0])
@@ -231,12 +237,14 @@ class TireSet:
                              tuple(normals[k]), mu_of, e[2 * k], e[2 * k + 1], self.dynamics,
                              self.combination == "simple", extra[k])
                 for k, law in enumerate(self._laws)]
-        cols = list(zip(*rows, strict=True))
-        arr = [np.array(c, float) for c in cols]
-        a = np.empty(2 * len(rows))
-        b = np.empty(2 * len(rows))
-        a[0::2], a[1::2], b[0::2], b[1::2] = arr[11], arr[12], arr[13], arr[14]
-        return _Evaluation(*arr[:11], a, b)
+        col = {name: np.array(values, float)
+               for name, values in zip(scalar.WheelResult._fields, zip(*rows, strict=True),
+                                       strict=True)}
+        a, b = np.empty(2 * len(rows)), np.empty(2 * len(rows))
+        a[0::2], a[1::2], b[0::2], b[1::2] = col["a_x"], col["a_y"], col["b_x"], col["b_y"]
+        return _Evaluation(force=col["force"], torque=col["torque"], normal=col["normal"],
+                           fz=col["fz"], fx=col["fx"], fy=col["fy"], mz=col["mz"],
+                           sx=col["sx"], sy=col["sy"], vx=col["vx"], vy=col["vy"], a=a, b=b)
 
     def __call__(self, mbs, q, v) -> None:
         """Pre-step use: evaluate at the system's current state."""

@@ -6,13 +6,14 @@ Every characteristic value is given at the nominal load FzN and at 2 FzN as a pa
 
 from __future__ import annotations
 
+from functools import lru_cache
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
-from ..config import Strict, apply_overrides, read_toml, validate
-from ..errors import InputError
+from ..config import COMMAND_LINE, Strict, apply_overrides, read_toml, validate
+from ..errors import InputError, did_you_mean
 from ..paths import is_file
 from ..resources import builtin
 from ..units import Damping, Dimensionless, Force, Length, Speed, Stiffness
@@ -78,6 +79,8 @@ class AligningSpec(Strict):
 class TireParameters(Strict):
     """A TMeasy tyre file."""
 
+    model: Literal["tmeasy"] = "tmeasy"
+    """the tyre model (registry group 'tires')"""
     name: str
     description: str = ""
     unloaded_radius: Annotated[Length, Field(gt=0.0)]
@@ -127,20 +130,40 @@ class TireParameters(Strict):
                                self.tread_damping[0], self.tread_damping[1])
 
 
-def resolve_tire(name_or_path: str | Path) -> Path:
-    """Path of a tyre file given by built-in name (models/tires) or path."""
+def resolve_tire(name_or_path: str | Path, base: Path | None = None) -> Path:
+    """Path of a tyre file: a path relative to `base` (the model file's folder) when one is
+    there, else a built-in name (models/tires), else a path as given.
+
+    Raises:
+        InputError: none of these exists
+    """
     known = builtin("models/tires")
     text = str(name_or_path)
+    path = Path(text)
+    if base is not None and not path.is_absolute() and is_file(base / path):
+        return (base / path).resolve()
     if text in known:
         return known[text]
-    if is_file(text):
-        return Path(text)
-    raise InputError(f"no such file or built-in tyre (built-in: {', '.join(known) or 'none'})",
-                     source=text)
+    if is_file(path):
+        return path.resolve()
+    hint = did_you_mean(path.stem, list(known))
+    listing = "" if hint else f" (built-in: {', '.join(known) or 'none'})"
+    where = f" next to the model ({base}) or" if base is not None else ""
+    raise InputError(f"no tyre file {text!r}{where} built in{hint}{listing}", source=text)
 
 
-def load_tire(name_or_path: str | Path, overrides: list[str] | None = None) -> TireParameters:
-    """Validated tyre parameters from a built-in name or a TOML path."""
-    path = resolve_tire(name_or_path)
-    data = apply_overrides(read_toml(path), overrides or [], str(path))
-    return validate(TireParameters, data, str(path))
+def load_tire(name_or_path: str | Path, overrides: list[str] | None = None,
+              base: Path | None = None) -> TireParameters:
+    """Validated tyre parameters from a built-in name or a TOML path (read once per file and
+    process unless overrides are given)."""
+    path = resolve_tire(name_or_path, base)
+    if overrides:
+        data = apply_overrides(read_toml(path), overrides, COMMAND_LINE)
+        return validate(TireParameters, data, str(path), overrides=overrides)
+    return _load_cached(path, path.stat().st_mtime_ns)
+
+
+@lru_cache(maxsize=64)
+def _load_cached(path: Path, mtime_ns: int) -> TireParameters:
+    """The validated file (mtime in the key: an edited file is read again)."""
+    return validate(TireParameters, read_toml(path), str(path))

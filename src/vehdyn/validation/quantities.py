@@ -16,7 +16,7 @@ class TankQuantities:
 
     @cached_property
     def at_rest(self):
-        from ..simulations import open_model_at_rest
+        from ..simulation import open_model_at_rest
 
         sim = open_model_at_rest("pt91")
         sim.solve_static()
@@ -24,8 +24,8 @@ class TankQuantities:
 
     @cached_property
     def modes(self):
-        from ..simulations import open_model_at_rest
-        from ..vehicles.tracked_modal import tracked_modes
+        from ..simulation import open_model_at_rest
+        from ..vehicles.tracked.modal import tracked_modes
 
         sim = open_model_at_rest("pt91")
         sim.solve_static()
@@ -33,13 +33,13 @@ class TankQuantities:
 
     @cached_property
     def hand(self):
-        from ..vehicles.tracked_modal import hand_calculation
+        from ..vehicles.tracked.modal import hand_calculation
 
-        return hand_calculation(self.at_rest.model)
+        return hand_calculation(self.at_rest.model, self.at_rest.scenario.gravity)
 
     @cached_property
     def obstacle(self):
-        from ..simulations import open_scenario
+        from ..simulation import open_scenario
 
         sim = open_scenario("pt91_obstacle_right")
         return sim, sim.run().data
@@ -52,7 +52,7 @@ class TankQuantities:
     def crossing_times(self, side: str) -> np.ndarray:
         """Time each wheel of a side first rises past half the obstacle height [s]."""
         sim, ds = self.obstacle
-        half = 0.5 * sim.scenario.ground.right.height
+        half = 0.5 * max(o.height for o in sim.scenario.road.obstacles)
         t = ds["time"].values
         out = []
         for k in range(1, sim.model.stations_per_side + 1):

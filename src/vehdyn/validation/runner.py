@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from ..analysis.validation_metrics import compare as compare_signals
-from ..config import apply_overrides, read_toml, validate
+from ..config import COMMAND_LINE, apply_overrides, read_toml
 from ..errors import InputError, SimulationError
 from ..results import Result
 from .case import Case, ColumnMap, Comparison, DataSpec
@@ -78,10 +78,9 @@ def _table(cmap: ColumnMap, data_file: Path, spec) -> dict:
 
 def simulate(case: Case, data_file: Path | None, extra: list[str] | None = None) -> Result:
     """Run the case's simulation (extra: further 'key=value' overrides, e.g. parameters)."""
-    from ..car_scenario import CarScenario, load_car_model
-    from ..car_simulation import CarSimulation
     from ..resources import resolve_scenario
-    from ..simulations import open_scenario
+    from ..scenario import scenario_from_data
+    from ..simulation import Simulation, open_scenario
 
     s = case.spec
     overrides = [*s.scenario_overrides, *(extra or [])]
@@ -91,7 +90,7 @@ def simulate(case: Case, data_file: Path | None, extra: list[str] | None = None)
         return open_scenario(name, overrides).run()
     scen_over, model_over = _split(overrides)
     path = local if local.is_file() else resolve_scenario(s.scenario)
-    data = apply_overrides(read_toml(path), scen_over, str(path))
+    data = apply_overrides(read_toml(path), scen_over, COMMAND_LINE)
     driver = data.setdefault("driver", {})
     r = s.replay
     if r.steering is not None:
@@ -101,16 +100,13 @@ def simulate(case: Case, data_file: Path | None, extra: list[str] | None = None)
             _, first = read_measurement(data_file, s.data, [r.speed])
             data["initial_speed"] = float(first[r.speed.column][0])
         speed = _table(r.speed, data_file, s.data)
-        driver["speed_control"] = {**driver.get("speed_control", {"speed": 0.0}),
-                                   "profile": speed}
+        data["speed_control"] = {**data.get("speed_control", {"speed": 0.0}),
+                                 "profile": speed}
     if r.brake is not None:
         brake = _table(r.brake, data_file, s.data)
         brake["table"]["full_scale"] = r.brake_full_scale
         driver["brake"] = brake
-    scenario = validate(CarScenario, data, str(path), base=path.parent)
-    params = load_car_model(scenario.model, scenario.model_overrides, command_line=model_over,
-                            base=path.parent)
-    return CarSimulation(scenario, params).run()
+    return Simulation(*scenario_from_data(data, path, scen_over, model_over)).run()
 
 
 def judge(comp: Comparison, metrics: dict[str, float]) -> list[str]:

@@ -1,4 +1,5 @@
-"""Force elements of a suspension corner: coil spring with stops, damper, anti-roll bar.
+"""Force elements of a suspension corner and their parameters: coil spring with stops, damper,
+anti-roll bar, rubber bushing.
 
 Sign convention of the line elements (core.assembly.add_spring_damper): force along the line,
 positive in tension. A coil spring at design is compressed by its preload, so its force there is
@@ -7,6 +8,8 @@ positive in tension. A coil spring at design is compressed by its preload, so it
 
 from __future__ import annotations
 
+from typing import Annotated
+
 import exudyn as exu
 import numpy as np
 from exudyn.itemInterface import (
@@ -14,7 +17,9 @@ from exudyn.itemInterface import (
     ObjectConnectorCoordinateSpringDamper,
     ObjectConnectorRigidBodySpringDamper,
 )
+from pydantic import Field, model_validator
 
+from ...config import Strict
 from ...core.assembly import (
     Body,
     Characteristic,
@@ -23,12 +28,69 @@ from ...core.assembly import (
     local_point,
     relative_translation_marker,
 )
-from ...vehicles.car_params import (
-    AntiRollBarParameters,
-    BushingParameters,
-    DamperParameters,
-    SpringParameters,
-)
+from ...units import Damping, Force, Length, Point, Real, Stiffness, Time, TorsionalStiffness
+
+Positive = Field(gt=0.0)
+NonNegative = Field(ge=0.0)
+Table = Annotated[list[Annotated[list[Real], Field(min_length=2, max_length=2)]],
+                  Field(min_length=2)]
+
+
+class SpringParameters(Strict):
+    """Coil spring with bump and rebound stops, along its line of action."""
+
+    stiffness: Annotated[Stiffness, Positive]
+    """spring rate [N/m]"""
+    preload: Annotated[Force, NonNegative] | None = None
+    """compression force at design ride height [N]; None: trimmed so that the design ride
+    height is the static equilibrium at the design load"""
+    bump_clearance: Annotated[Length, Positive] = 0.07
+    """compression from design until the bump stop engages [m]"""
+    rebound_clearance: Annotated[Length, Positive] = 0.09
+    """extension from design until the rebound stop engages [m]"""
+    stop_stiffness: Annotated[Stiffness, Positive] = 2.0e5
+    """stiffness of the bump and rebound stops [N/m]"""
+
+
+class DamperParameters(Strict):
+    """Damper along its line of action: linear, or a force-velocity table."""
+
+    damping: Annotated[Damping, NonNegative] = 0.0
+    """linear damping coefficient [N*s/m] (used when no table is given)"""
+    table: Table | None = None
+    """rows (extension velocity [m/s], force in tension [N]) in SI; rebound v > 0"""
+
+    @model_validator(mode="after")
+    def _increasing(self):
+        speeds = [row[0] for row in self.table or []]
+        if any(b <= a for a, b in zip(speeds, speeds[1:], strict=False)):
+            raise ValueError("table: velocities must be strictly increasing")
+        return self
+
+
+class AntiRollBarParameters(Strict):
+    """Anti-roll bar: a spring on the difference of left and right vertical travel of the
+    drop-link points relative to the body."""
+
+    stiffness: Annotated[Stiffness, NonNegative] = 0.0
+    """force per metre of left-right travel difference at the drop-link points [N/m]"""
+    link_point: Point | None = None
+    """drop-link point on the left carrier or arm; None: the wheel centre [m]"""
+
+
+class BushingParameters(Strict):
+    """Rubber bushing of a pivot: linear stiffness and damping in the pivot's frame (x along
+    the pivot axis); the rotation about the axis stays free."""
+
+    radial_stiffness: Annotated[Stiffness, Positive]
+    """across the axis [N/m]"""
+    axial_stiffness: Annotated[Stiffness, Positive]
+    """along the axis [N/m]"""
+    conical_stiffness: Annotated[TorsionalStiffness, Positive]
+    """tilting of the axis [N*m/rad]"""
+    damping_time: Annotated[Time, NonNegative] = 1e-3
+    """damping = stiffness * damping_time, for every direction [s]"""
+
 
 
 def spring_characteristic(spring: SpringParameters, preload: float) -> Characteristic:

@@ -12,21 +12,23 @@ import exudyn as exu
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from ..core.assembly import add_generic_joint
-from ..core.ground_springs import GroundSprings
-from ..core.solver import solve_static
-from .car import CORNERS, build_car
-from .car_params import CarParameters
+from ...components.wheel import SPIN_AXIS
+from ...core.assembly import ROTATION, TRANSLATION, add_generic_joint
+from ...core.ground_springs import GroundSprings
+from ...core.solver import solve_static
+from .assembly import build_car
+from .params import CarParameters
 
 ACTUATOR_STIFFNESS = 1e9  # vertical wheel-centre actuator [N/m]
 
 
 class CornerGeometry(NamedTuple):
-    """Per corner FL FR RL RR (last axis) at each rig setting (first axis).
+    """Per corner (last axis, the car's corner order: FL FR RL RR ...) at each rig setting
+    (first axis).
 
     Attributes:
-        wheel_centre: (k, 4, 3) [m]; toe: steer angle to the body, left + (k, 4) [rad];
-        camber: top outwards + (k, 4) [rad]
+        wheel_centre: (k, n, 3) [m]; toe: steer angle to the body, left + (k, n) [rad];
+        camber: top outwards + (k, n) [rad]
     """
 
     wheel_centre: np.ndarray
@@ -52,32 +54,34 @@ class KinematicsRig:
         mbs.SetObjectParameter(self.car.restraint, "activeConnector", False)
         self.actuators.set_active(mbs, True)
         self._idx = [int(mbs.GetNodeODE2Index(w.node)) for w in wheels]
+        self.corners = list(self.car.corners)
+        self._sides = np.array([c.side for c in self.car.corners.values()], float)
 
-    def solve(self, travel=(0.0, 0.0, 0.0, 0.0), steering_wheel_angle: float = 0.0
-              ) -> CornerGeometry:
-        """Geometry with the wheel centres `travel` [m] above design (FL FR RL RR) and the
-        steering wheel at an angle [rad]."""
+    def solve(self, travel=None, steering_wheel_angle: float = 0.0) -> CornerGeometry:
+        """Geometry with the wheel centres `travel` [m] above design (one per corner, default
+        0) and the steering wheel at an angle [rad]."""
         mbs = self.mbs
-        k = np.zeros((4, 3, 3))
+        n = len(self.corners)
+        travel = np.zeros(n) if travel is None else np.broadcast_to(travel, (n,))
+        k = np.zeros((n, 3, 3))
         k[:, 2, 2] = ACTUATOR_STIFFNESS
-        target = self.design + np.column_stack([np.zeros((4, 2)), travel])
-        self.actuators.stiffness[:] = np.nan
-        self.actuators.update(mbs, k, np.zeros((4, 3, 3)), target)
+        target = self.design + np.column_stack([np.zeros((n, 2)), travel])
+        self.actuators.invalidate()
+        self.actuators.update(mbs, k, np.zeros((n, 3, 3)), target)
         mbs.SetObjectParameter(self.car.steering.angle_constraint, "offset",
                                float(steering_wheel_angle))
         solve_static(mbs, "kinematics rig: travel beyond the mechanism?")
         q = mbs.systemData.GetODE2Coordinates()
-        centre = np.array([self.design[j] + q[i:i + 3] for j, i in enumerate(self._idx)])
-        axes = np.array([Rotation.from_rotvec(q[i + 3:i + 6]).apply([0.0, 1.0, 0.0])
+        centre = np.array([self.design[j] + q[i + TRANSLATION] for j, i in enumerate(self._idx)])
+        axes = np.array([Rotation.from_rotvec(q[i + ROTATION]).apply(SPIN_AXIS)
                          for i in self._idx])
-        side = np.array([1.0 if c.endswith("L") else -1.0 for c in CORNERS])
         toe = np.arctan2(-axes[:, 0], axes[:, 1])
-        camber = -side * np.arcsin(np.clip(axes[:, 2], -1.0, 1.0))  # axis points outboard
+        camber = -self._sides * np.arcsin(np.clip(axes[:, 2], -1.0, 1.0))  # axis outboard
         return CornerGeometry(centre[None], toe[None], camber[None])
 
     def travel_sweep(self, travels) -> CornerGeometry:
-        """All four wheels moved together through `travels` [m] (parallel wheel travel)."""
-        parts = [self.solve((t, t, t, t)) for t in travels]
+        """All wheels moved together through `travels` [m] (parallel wheel travel)."""
+        parts = [self.solve(t) for t in travels]
         return CornerGeometry(*(np.concatenate(x) for x in zip(*parts, strict=True)))
 
     def steering_sweep(self, angles) -> CornerGeometry:
@@ -86,7 +90,10 @@ class KinematicsRig:
         return CornerGeometry(*(np.concatenate(x) for x in zip(*parts, strict=True)))
 
     def steering_ratio(self, angle: float = np.radians(10.0)) -> float:
-        """Steering-wheel angle over the mean front road-wheel angle at a small angle [-]."""
+        """Steering-wheel angle over the mean road-wheel angle of the first steered axle at a
+        small angle [-]."""
         g = self.steering_sweep([-angle, angle])
-        mean = 0.5 * (g.toe[:, 0] + g.toe[:, 1])
+        first = next(k for k, c in enumerate(self.car.corners.values())
+                     if self.car.axle_of[c.name].steered)
+        mean = 0.5 * (g.toe[:, first] + g.toe[:, first + 1])
         return float(2.0 * angle / (mean[1] - mean[0]))

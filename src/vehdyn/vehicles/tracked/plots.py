@@ -11,8 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .plot_style import label_axes, new_figure
-from .spectra import power_bandwidth
+from ...analysis.plot_style import label_axes, new_figure
+from ...analysis.spectra import power_bandwidth
 
 PSD_POWER_SHARE = 0.999
 """the PSD panel spans the frequencies that hold this share of the power [-]"""

@@ -45,11 +45,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import eigh
 
-from ..analysis.modal import Modes, linearize, undamped_modes
-from ..components.road_wheel_station import arm_inertia, linkage_points
-from ..core.assembly import Characteristic
-from .tracked import design_wheel_loads, station_geometries, station_names
-from .tracked_params import TrackedVehicleParameters
+from ...analysis.modal import Modes, linearize, undamped_modes
+from ...components.road_wheel_station import arm_inertia, linkage_points
+from ...core.assembly import Characteristic
+from .assembly import design_wheel_loads, station_geometries, station_names
+from .params import TrackedVehicleParameters
 
 HULL_AXES = ("x", "y", "z", "roll", "pitch", "yaw")
 """Order of the hull's ODE2 coordinates (node at the hull CG, rotation vector)."""
@@ -100,7 +100,7 @@ class StationRates:
         return k_w * self.contact / (k_w + self.contact)
 
 
-def station_rates(p: TrackedVehicleParameters, gravity: float = 9.81) -> StationRates:
+def station_rates(p: TrackedVehicleParameters, gravity: float) -> StationRates:
     """Vertical rates of the road-wheel stations at design ride height (= static equilibrium on
     level ground, see vehicles.tracked)."""
     loads = design_wheel_loads(p, gravity)
@@ -140,7 +140,7 @@ class SprungBody:
     arm_inertia: float
 
 
-def sprung_body(p: TrackedVehicleParameters, gravity: float = 9.81) -> SprungBody:
+def sprung_body(p: TrackedVehicleParameters, gravity: float) -> SprungBody:
     """Mass, CG and inertia of the hull and the station geometry relative to its CG."""
     geoms = station_geometries(p, design_wheel_loads(p, gravity))
     inertias = [arm_inertia(g, p.road_wheels.mass, p.road_wheels.diametral_inertia, p.arms.mass)
@@ -218,7 +218,7 @@ class HandCalculation:
         return self.coupled()[1]
 
 
-def hand_calculation(p: TrackedVehicleParameters, gravity: float = 9.81, preload: bool = True,
+def hand_calculation(p: TrackedVehicleParameters, gravity: float, preload: bool = True,
                      unsprung: bool = True) -> HandCalculation:
     """Bounce, pitch and roll of the hull on its stations (see the module docstring).
 
@@ -257,7 +257,7 @@ def hand_calculation(p: TrackedVehicleParameters, gravity: float = 9.81, preload
     return HandCalculation(stiffness, mass, float(k_rr), i_roll, k, preload, unsprung)
 
 
-def wheel_hop_hz(p: TrackedVehicleParameters, gravity: float = 9.81,
+def wheel_hop_hz(p: TrackedVehicleParameters, gravity: float,
                  preload: bool = True) -> np.ndarray:
     """Wheel-hop frequency of each station with the hull held [Hz]: the arm with its wheel
     turning about the pivot (inertia I_p) on the contact spring plus the wheel rate,
@@ -336,7 +336,7 @@ def tracked_modes(sim, restrained: bool = True, constraint_stiffness: bool = Tru
     """
     if not sim.static_done:
         sim.solve_static()
-    mbs, vehicle = sim.mbs, sim.vehicle
+    mbs, vehicle = sim.mbs, sim.vehicle.handles
     vehicle.set_static_mode(mbs, True)
     mbs.SetObjectParameter(vehicle.static_restraint, "activeConnector", restrained)
     try:

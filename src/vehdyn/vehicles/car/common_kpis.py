@@ -1,5 +1,5 @@
 """Key figures of every car run, whatever the manoeuvre (pure functions on the channels); the
-figures of a manoeuvre are in manoeuvre_kpis."""
+figures of a manoeuvre are in vehicles.car.kpis."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from .iso_kpis import peak
+from ...analysis.iso_kpis import peak
 
 KPI_UNITS = {
     "peak_yaw_rate": "rad/s",

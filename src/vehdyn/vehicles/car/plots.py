@@ -8,10 +8,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..driver.iso_tracks import ConeCourse, cone_clearances
-from .plot_style import label_axes, new_figure
+from ...analysis.plot_style import label_axes, new_figure
+from ...driver.iso_tracks import ConeCourse, cone_clearances
 
-CORNERS = ("FL", "FR", "RL", "RR")
 COURSE_MARGIN = 5.0
 """room shown before the first and after the last cone of a course [m]"""
 PATH_BOX_RATIO = 0.5
@@ -23,10 +22,19 @@ def plot_car(result, path: Path) -> None:
     car_figure(result).savefig(path, dpi=110)
 
 
+def corners_of(ds) -> list[str]:
+    """The corners of a car run, axle by axle (from its wheel channels)."""
+    return [k[len("wheel_"):-len(".fz")] for k in ds.data_vars
+            if k.startswith("wheel_") and k.endswith(".fz")]
+
+
 def car_figure(result):
     """The eight-panel matplotlib Figure of a car result (displayed inline in a notebook)."""
     ds = result.data
     t = ds["time"].values
+    corners = corners_of(ds)
+    steered = [c for c in ds.attrs.get("steered_corners", " ".join(corners[:2])).split()]
+    tie_rods = [c for c in corners if f"tie_rod_{c}.force" in ds]
     fig = new_figure(13, 14)
     ax = fig.subplots(4, 2)
     ax[0, 0].plot(t, ds["chassis.speed"] * 3.6, label="speed over ground [km/h]")
@@ -39,18 +47,18 @@ def car_figure(result):
     ax[1, 0].plot(t, np.degrees(ds["chassis.sideslip"]), label="sideslip")
     label_axes(ax[1, 0], "(c) body angles", "time [s]", "angle [deg]")
     ax[1, 1].plot(t, np.degrees(ds["steering.wheel_angle"]) / 10, label="steering wheel / 10")
-    for c in ("FL", "FR"):
+    for c in steered:
         ax[1, 1].plot(t, np.degrees(ds[f"wheel_{c}.steer_angle"]), label=f"road wheel {c}")
     label_axes(ax[1, 1], "(d) steering", "time [s]", "steering angle [deg]")
-    for c in CORNERS:
+    for c in corners:
         ax[2, 0].plot(t, ds[f"wheel_{c}.fz"] / 1e3, label=c)
     label_axes(ax[2, 0], "(e) vertical tyre forces", "time [s]", "vertical force Fz [kN]")
     _plot_path(ax[2, 1], ds)
-    for c in ("FL", "FR"):
+    for c in tie_rods:
         ax[3, 0].plot(t, ds[f"tie_rod_{c}.force"] / 1e3, label=f"tie rod {c}")
     label_axes(ax[3, 0], "(g) steering rod forces (tension +)", "time [s]",
                "tie-rod force [kN]")
-    for c in CORNERS:
+    for c in corners:
         ax[3, 1].plot(t, ds[f"spring_{c}.force"] / 1e3, label=c)
     label_axes(ax[3, 1], "(h) spring forces (compression +)", "time [s]", "spring force [kN]")
     title = f"{ds.attrs.get('scenario', '')} ({ds.attrs.get('model', '')})"

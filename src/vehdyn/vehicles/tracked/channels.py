@@ -9,26 +9,26 @@ reference) as coordinates and the body-frame angular velocity as velocity coordi
 from __future__ import annotations
 
 import numpy as np
-import xarray as xr
 from scipy.spatial.transform import Rotation
 
-from ..core.recorder import Recorder
-from .tracked import TrackedVehicle
+from ...core.assembly import ROTATION, TRANSLATION
+from ...core.recorder import Recorder
+from ...vehicle_kind import Channels
+from .assembly import TrackedVehicle
 
 
-def _node_slices(mbs, node: int) -> tuple[slice, slice]:
+def _node_slices(mbs, node: int) -> tuple[np.ndarray, np.ndarray]:
     i = int(mbs.GetNodeODE2Index(node))
-    return slice(i, i + 3), slice(i + 3, i + 6)
+    return i + TRANSLATION, i + ROTATION
 
 
-def _rotations(rec: Recorder, rot: slice) -> Rotation:
+def _rotations(rec: Recorder, rot: np.ndarray) -> Rotation:
     return Rotation.from_rotvec(rec.q[:, rot])
 
 
 def tracked_channels(mbs, vehicle: TrackedVehicle, rec: Recorder,
-                     points: list[str]) -> xr.Dataset:
-    """All channels of a run as a Dataset over time [s], with units and descriptions."""
-    t = rec.time
+                     points: list[str]) -> Channels:
+    """All channels of a run."""
     hull = vehicle.hull
     pos_s, rot_s = _node_slices(mbs, hull.node)
     hull_pos = hull.position + rec.q[:, pos_s]
@@ -36,7 +36,7 @@ def tracked_channels(mbs, vehicle: TrackedVehicle, rec: Recorder,
     yaw, pitch, roll = r_hull.as_euler("ZYX").T
     w_hull = r_hull.apply(rec.v[:, rot_s])
 
-    ch: dict[str, tuple[np.ndarray, str, str]] = {}
+    ch: Channels = {}
     ch["hull.x"] = (hull_pos[:, 0], "m", "hull CG x, global")
     ch["hull.y"] = (hull_pos[:, 1], "m", "hull CG y, global")
     ch["hull.z"] = (hull_pos[:, 2], "m", "hull CG height above the initial ground level")
@@ -45,7 +45,7 @@ def tracked_channels(mbs, vehicle: TrackedVehicle, rec: Recorder,
     ch["hull.roll"] = (roll, "rad", "hull roll angle (ISO 8855, right side down positive)")
     ch["hull.pitch"] = (pitch, "rad", "hull pitch angle (ISO 8855, nose down positive)")
     ch["hull.yaw"] = (yaw, "rad", "hull yaw angle (ISO 8855, to the left positive)")
-    ch["hull.drive_force"] = (rec.extras["drive_force"], "N",
+    ch["hull.drive_force"] = (rec.extras["drive.force"], "N",
                               "longitudinal drive force of the speed controller")
 
     for name in points:
@@ -54,7 +54,7 @@ def tracked_channels(mbs, vehicle: TrackedVehicle, rec: Recorder,
         ch[f"{name}.x"] = (p[:, 0], "m", f"hull point {name} x, global")
         ch[f"{name}.z"] = (p[:, 2], "m", f"hull point {name} height, global")
 
-    forces = rec.extras["wheel_force"]
+    forces = rec.extras["wheel.force"]
     for k, st in enumerate(vehicle.stations):
         w = st.geometry.name
         a_pos, a_rot = _node_slices(mbs, st.arm.node)
@@ -81,9 +81,4 @@ def tracked_channels(mbs, vehicle: TrackedVehicle, rec: Recorder,
         if st.damper is not None:
             ch[f"damper_{w}.torque"] = (st.damper_damping * rate, "N*m",
                                         f"hydraulic damper {w} torque, resisting bump +")
-
-    data = {k: xr.DataArray(v, dims="time", attrs={"units": u, "description": d})
-            for k, (v, u, d) in ch.items()}
-    ds = xr.Dataset(data, coords={"time": ("time", t, {"units": "s",
-                                                       "description": "simulated time"})})
-    return ds
+    return ch

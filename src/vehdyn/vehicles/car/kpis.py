@@ -17,9 +17,9 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from ..driver.iso_tracks import ConeCourse
-from . import iso_kpis
-from .car_kpis import KPI_UNITS, car_kpis
+from ...analysis import iso_kpis
+from ...driver.iso_tracks import ConeCourse
+from .common_kpis import KPI_UNITS, car_kpis
 
 STOP_SPEED = 0.3
 """speed below which a braked car counts as stopped [m/s]"""
@@ -192,12 +192,13 @@ def circle_missing(ds: xr.Dataset) -> str | None:
     return None
 
 
-def circle_kpis(ds: xr.Dataset, steering_ratio: float) -> dict:
-    """ISO 4138 constant-radius figures: understeer gradient from the mean front road-wheel
-    angle and from the steering-wheel angle over the driver's steering ratio, and the
-    steering-wheel angle gradient, fitted for |a_y| in 0.5..4 m/s^2."""
+def circle_kpis(ds: xr.Dataset, steering_ratio: float,
+                steered: tuple[str, str] = ("FL", "FR")) -> dict:
+    """ISO 4138 constant-radius figures: understeer gradient from the mean road-wheel angle of
+    the steered corners and from the steering-wheel angle over the driver's steering ratio,
+    and the steering-wheel angle gradient, fitted for |a_y| in 0.5..4 m/s^2."""
     ay = ds["chassis.ay"].values
-    steer = 0.5 * (ds["wheel_FL.steer_angle"].values + ds["wheel_FR.steer_angle"].values)
+    steer = np.mean([ds[f"wheel_{c}.steer_angle"].values for c in steered], axis=0)
     sw = ds["steering.wheel_angle"].values
     road = iso_kpis.understeer_gradient(ay, steer, ay_range=_CIRCLE_AY_RANGE)
     wheel = iso_kpis.understeer_gradient_from_steering_wheel(ay, sw, steering_ratio,
@@ -279,6 +280,12 @@ def _group(ds: xr.Dataset, label: str, units: dict[str, str], missing: Callable[
     return dict.fromkeys(units, math.nan), [f"{label}: {reason}"]
 
 
+def steered_corners(params) -> tuple[str, str]:
+    """The corners of the first steered axle (e.g. FL, FR)."""
+    label = next(a for a in params.axles if a.steered).corner_label
+    return f"{label}L", f"{label}R"
+
+
 def _is_braking(driver) -> bool:
     """A braking manoeuvre: a brake signal (not a speed controller touching the brake)."""
     return driver.brake.shape != "constant" or driver.brake.value > 0
@@ -323,7 +330,8 @@ def _groups(ds: xr.Dataset, scenario, params) -> list[tuple]:
         if path.kind == "circle":
             groups.append(("ISO 4138 understeer-gradient KPIs", CIRCLE_UNITS,
                            lambda: circle_missing(ds),
-                           lambda: circle_kpis(ds, d.path_following.steering_ratio), None))
+                           lambda: circle_kpis(ds, d.path_following.steering_ratio,
+                                               steered_corners(params)), None))
     return groups
 
 

@@ -12,14 +12,16 @@ from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
-from ..config import Strict
-from ..units import (
+from ...config import Strict
+from ...units import (
     Angle,
     Damping,
     Dimensionless,
+    Force,
     Inertia,
     Length,
     Mass,
+    Point,
     PrincipalInertia,
     Speed,
     Stiffness,
@@ -30,7 +32,6 @@ from ..units import (
 
 Positive = Field(gt=0.0)
 NonNegative = Field(ge=0.0)
-Vector3 = Annotated[list[Length], Field(min_length=3, max_length=3)]
 
 
 class HullParameters(Strict):
@@ -38,7 +39,7 @@ class HullParameters(Strict):
 
     mass_total: Annotated[Mass, Positive]
     """whole vehicle mass incl. road wheels, arms and tracks [kg]"""
-    cg: Vector3
+    cg: Point
     """centre of gravity of the whole vehicle in the vehicle frame [m]"""
     inertia: PrincipalInertia
     """principal moments of inertia of the hull about its own CG: roll, pitch, yaw [kg*m^2]"""
@@ -103,7 +104,7 @@ class DamperLinkageParameters(Strict):
     """damper lever mass, a slender rod [kg]"""
 
 
-class DamperParameters(Strict):
+class RotaryDamperParameters(Strict):
     """Hydraulic (vane) dampers, linearised to a rotary damping on the arm axis."""
 
     stations: list[Annotated[int, Field(ge=1, strict=True)]]
@@ -140,6 +141,14 @@ class ContactParameters(Strict):
     """sliding speed at which friction reaches tanh(1) = 76 % of its limit [m/s]"""
 
 
+class DriveParameters(Strict):
+    """The tracks' drive as a longitudinal force on the hull (tracks omitted, seed 003): the
+    driver's demand (throttle minus brake, [-1, 1]) times the largest force."""
+
+    max_force: Annotated[Force, Positive]
+    """drive force at full demand, forwards or backwards [N]"""
+
+
 class TrackedVehicleParameters(Strict):
     """A hull on trailing-arm road wheels (the PT-91 of seed 003 and its relatives)."""
 
@@ -150,10 +159,11 @@ class TrackedVehicleParameters(Strict):
     road_wheels: RoadWheelParameters
     arms: ArmParameters
     torsion_bar: TorsionBarParameters
-    dampers: DamperParameters
+    dampers: RotaryDamperParameters
+    drive: DriveParameters
     stops: StopParameters
     contact: ContactParameters
-    points: dict[str, Vector3] = {}
+    points: dict[str, Point] = {}
     """named hull points (e.g. P1, P2 of seed 003 Fig. 9) in the vehicle frame [m]"""
 
     @model_validator(mode="after")

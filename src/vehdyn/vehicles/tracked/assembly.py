@@ -29,17 +29,23 @@ from exudyn.itemInterface import (
     NodePointGround,
 )
 
-from ..components.road_wheel_station import (
+from ...components.road_wheel_station import (
     RoadWheelStation,
     StationGeometry,
     arm_inertia,
     build_station,
     linkage_points,
 )
-from ..core.assembly import Body, Characteristic, add_generic_joint, add_rigid_body, body_inertia
-from ..core.ground_springs import GroundSprings
-from ..road.disc_contact import DiscContactParameters
-from .tracked_params import TrackedVehicleParameters
+from ...core.assembly import (
+    Body,
+    Characteristic,
+    add_generic_joint,
+    add_rigid_body,
+    body_inertia,
+)
+from ...core.ground_springs import GroundSprings
+from ...road.disc_contact import DiscContactParameters
+from .params import TrackedVehicleParameters
 
 SIDES = (("L", 1.0), ("R", -1.0))
 
@@ -167,7 +173,7 @@ def _has_lever(p: TrackedVehicleParameters, geometry: StationGeometry) -> bool:
         and p.dampers.damping > 0.0
 
 
-def build_tracked_vehicle(mbs, p: TrackedVehicleParameters, gravity: float = 9.81,
+def build_tracked_vehicle(mbs, p: TrackedVehicleParameters, gravity: float,
                           ground_heights=None) -> TrackedVehicle:
     """Add hull, stations, static restraint and load placeholders to an Exudyn system.
 

@@ -1,0 +1,117 @@
+"""What a tyre model is to a vehicle (registry group 'tires'), and TMeasy as one.
+
+A vehicle names a tyre file per wheel; the file's `model` tag picks the tyre model. The model
+reads its files, builds the force element that couples all tyres of a vehicle to their wheel
+bodies in Exudyn, and answers the few questions a vehicle asks of a tyre without running it
+(for static loads, the steady drive at the start and the driver's single-track model).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, ClassVar, Protocol
+
+from .. import registry
+from ..config import read_toml
+from ..errors import InputError
+
+
+class TireElement(Protocol):
+    """All tyres of a vehicle on their Exudyn wheel bodies (one call per step)."""
+
+    outputs: Any
+    """the last evaluation by field: fx, fy, fz, mz, sx, sy (n,) arrays [N, N*m, -]"""
+
+    def bind(self, mbs) -> None:
+        """After Assemble: read coordinate indices, switch the elements on."""
+        ...
+
+    def set_static(self, mbs) -> None:
+        """Vertical springs only, for a static solve."""
+        ...
+
+    def apply(self, mbs, q, v, states, wheel_torque=None, kinematics=None) -> None:
+        """Evaluate at the state (q, v, own states) and write the loads for the step."""
+        ...
+
+
+class TireModel(Protocol):
+    """A tyre model plug-in."""
+
+    tag: ClassVar[str]
+    states_per_tire: ClassVar[int]
+    """first-order states per tyre (tread deflections)"""
+
+    def load(self, path: Path) -> Any:
+        """The validated parameters of a tyre file (read once per file)."""
+        ...
+
+    def element(self, mbs, ground: int, wheels, spin_axis, tires: list, road) -> TireElement:
+        """The force element of all tyres (before Assemble)."""
+        ...
+
+    def cornering_stiffness(self, tire: Any, fz: float) -> float:
+        """Initial slope of the lateral force over the slip angle at load fz [N] [N/rad]."""
+        ...
+
+    def unloaded_radius(self, tire: Any) -> float:
+        """[m]"""
+        ...
+
+    def vertical_stiffness(self, tire: Any) -> float:
+        """[N/m]"""
+        ...
+
+    def rolling_resistance(self, tire: Any) -> float:
+        """Rolling-resistance coefficient fR [-]."""
+        ...
+
+
+class TMeasy:
+    """Rill's TMeasy with first-order tread dynamics (vehdyn.tire.tmeasy, .dynamics,
+    .exudyn_tires)."""
+
+    tag = "tmeasy"
+    states_per_tire = 2
+
+    def load(self, path: Path):
+        from .params import load_tire
+
+        return load_tire(path)
+
+    def element(self, mbs, ground: int, wheels, spin_axis, tires: list, road):
+        from .exudyn_tires import TireSet
+
+        return TireSet(mbs, ground, wheels, spin_axis, tires, road)
+
+    def cornering_stiffness(self, tire, fz: float) -> float:
+        from .tmeasy import degressive
+
+        law = tire.law()
+        return float(degressive(law.lateral.dF0, fz / law.FzN))
+
+    def unloaded_radius(self, tire) -> float:
+        return tire.unloaded_radius
+
+    def vertical_stiffness(self, tire) -> float:
+        return tire.vertical_stiffness
+
+    def rolling_resistance(self, tire) -> float:
+        return tire.rolling_resistance
+
+
+def tire_model_of(path: Path, source: str | None = None) -> TireModel:
+    """The tyre model a tyre file names with its `model` key (default 'tmeasy')."""
+    tag = read_toml(path).get("model", "tmeasy")
+    if not isinstance(tag, str):
+        raise InputError("expected the name of a tyre model", source=str(path), key="model")
+    return registry.get("tires", tag, source=source or str(path), key="model")
+
+
+def load_tires(paths: list[str]) -> tuple[TireModel, list]:
+    """The tyre model and parameters of each wheel's tyre file; one model for a vehicle."""
+    models = [tire_model_of(Path(p)) for p in paths]
+    if len({m.tag for m in models}) > 1:
+        raise InputError(f"the wheels' tyres use different models {sorted({m.tag for m in models})}"
+                         "; one vehicle takes one tyre model", source=paths[0], key="model")
+    return models[0], [models[0].load(Path(p)) for p in paths]

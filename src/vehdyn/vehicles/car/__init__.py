@@ -1,0 +1,1 @@
+"""Wheeled vehicles (kind "car"): a body on axles assembled from suspension templates."""

@@ -1,0 +1,202 @@
+"""Assembly of a wheeled vehicle: the car body, the steering system and every axle from its
+suspension template (CarDyn, seed 002, for two axles: body, McPherson carriers, trailing arms,
+wheels), plus per wheel a brake element and the loads the per-step function writes.
+
+Design state (the reference configuration): flat road at z = 0, the car at design ride height
+with every hardpoint where the parameter file puts it and the wheel centres at the loaded tyre
+radius. The spring preloads are trimmed by static solves (CarVehicle.trim) so that the design
+state is the static equilibrium.
+
+Static mode: a generic joint holds the body's x, y and yaw (a parked car's brakes and tyre grip
+against the frictionless vertical tyre springs of the static solve), lock springs hold each
+wheel's spin, and the tyres act as vertical springs only. The dynamic run switches these off.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from exudyn.itemInterface import (
+    LoadForceVector,
+    LoadTorqueVector,
+    MarkerBodyPosition,
+    MarkerBodyRigid,
+    NodeGenericODE1,
+    ObjectGenericODE1,
+)
+
+from ... import registry
+from ...components.steering import Steering, build_steering
+from ...components.suspension.elements import add_anti_roll_bar
+from ...components.suspension.template import AxleContext, Corner, mirror
+from ...components.wheel import SPIN_AXIS
+from ...core.assembly import Body, add_generic_joint, add_rigid_body, body_inertia
+from .params import AxleParameters, CarParameters, mass_points
+
+LOCK_STIFFNESS = 1.0e5  # wheel-spin lock in the static solve [N*m/rad]
+
+
+@dataclass
+class Car:
+    """Handles of the assembled car.
+
+    Attributes:
+        chassis: car body; corners: by name, axle by axle (FL FR RL RR ...); steering: rack
+          and steering wheel; axle_of: the axle parameters of each corner
+        restraint: static x-y-yaw joint; spin_springs: per corner RSDA wheel-carrier, a lock
+          in the static solve and the brake's linearisation in the run; carrier_torques: per
+          corner torque load on the carrier (brake and drive reactions) [N*m]
+        chassis_force, chassis_torque: aero and drive-reaction loads on the body
+        engine_node, engine_object: engine torque state [N*m] (ODE1) and its lag equation
+        preloads: spring force at design per corner [N]
+    """
+
+    params: CarParameters
+    chassis: Body
+    corners: dict[str, Corner]
+    axle_of: dict[str, AxleParameters]
+    steering: Steering
+    restraint: int
+    spin_springs: list[int]
+    carrier_torques: list[int]
+    chassis_force: int
+    chassis_torque: int
+    anti_roll_bars: list[int]
+    preloads: dict[str, float]
+    ground: int
+    engine_node: int
+    engine_object: int
+    keep_alive: list = field(default_factory=list)
+
+    @property
+    def bodies(self) -> list[Body]:
+        """All rigid bodies: chassis, carriers (each once), wheels, rack."""
+        out = [self.chassis]
+        for c in self.corners.values():
+            out += [b for b in (c.carrier, c.wheel) if b not in out]
+        return out + [self.steering.rack]
+
+    @property
+    def wheels(self) -> list[Body]:
+        """The wheel bodies in corner order."""
+        return [c.wheel for c in self.corners.values()]
+
+    def set_static_mode(self, mbs, static: bool) -> None:
+        """Static restraint and wheel locks on (static solve) or off (dynamic run)."""
+        mbs.SetObjectParameter(self.restraint, "activeConnector", static)
+        for spring in self.spin_springs:
+            mbs.SetObjectParameter(spring, "stiffness", LOCK_STIFFNESS if static else 0.0)
+
+
+def tie_rod_direction(params: CarParameters) -> int:
+    """Rack travel sign for a left steer: -1 when the steering arm of the first steered axle
+    points rearwards (its tie-rod joint behind the wheel centre)."""
+    axle = next(a for a in params.axles if a.steered)
+    points = axle.suspension.hardpoints()
+    outer = points.get("tie_rod_outer", points["wheel_centre"])
+    reference = points.get("lower_ball_joint", points["wheel_centre"])
+    return -1 if outer[0] - reference[0] < 0.0 else 1
+
+
+def axle_loads(axle_x, weight: float, cg_x: float) -> list[float]:
+    """Load of each axle at x = axle_x [m] under a weight [N] at cg_x [m]: the lever rule for
+    two axles; for more, a load linear in x that sums to the weight with no moment about the
+    CG (a rigid body on equal springs) [N]."""
+    xs = np.asarray(axle_x, float)
+    if len(xs) == 2:
+        front = weight * (cg_x - xs[1]) / (xs[0] - xs[1])
+        return [front, weight - front]
+    design = np.column_stack([np.ones(len(xs)), xs - xs.mean()])
+    lever = np.column_stack([np.ones(len(xs)), xs - cg_x])
+    return list(design @ np.linalg.solve(lever.T @ design, [weight, 0.0]))
+
+
+def sprung_axle_loads(params: CarParameters, gravity: float) -> list[float]:
+    """First guess of the body weight each axle carries [N] (axle_loads of the body)."""
+    return axle_loads([a.x for a in params.axles], params.chassis.mass * gravity,
+                      params.chassis.cg[0])
+
+
+def estimated_preloads(params: CarParameters, gravity: float) -> dict[str, float]:
+    """First guess of the spring preloads [N]: each axle's sprung load, half per side,
+    carried through its template's spring lever."""
+    out = {}
+    for axle, load in zip(params.axles, sprung_axle_loads(params, gravity), strict=True):
+        template = registry.get("templates", axle.suspension.template)
+        preload = template.spring_preload_guess(axle.suspension, load / 2.0)
+        out.update({f"{axle.corner_label}{s}": preload for s in "LR"})
+    return out
+
+
+def build_car(mbs, params: CarParameters, gravity: float,
+              preloads: dict[str, float] | None = None) -> Car:
+    """Add the car to an Exudyn system (before Assemble); gravity [m/s^2]."""
+    g = (0.0, 0.0, -gravity)
+    preloads = preloads or estimated_preloads(params, gravity)
+    keep: list = []
+    ground = mbs.CreateGround()
+    c = params.chassis
+    chassis = add_rigid_body(mbs, "chassis", c.cg, body_inertia(c.mass, c.inertia), g)
+    steering = build_steering(mbs, chassis, params.steering, tie_rod_direction(params), g)
+    corners: dict[str, Corner] = {}
+    axle_of: dict[str, AxleParameters] = {}
+    bars = []
+    for axle in params.axles:
+        template = registry.get("templates", axle.suspension.template)
+        context = AxleContext(mbs, chassis, axle.corner_label, axle.wheel, g, preloads,
+                              steering.rack if axle.steered else None, steering.direction,
+                              keep)
+        built = template.build(context, axle.suspension)
+        corners.update({corner.name: corner for corner in built})
+        axle_of.update({corner.name: axle for corner in built})
+        bar = _anti_roll_bar(mbs, chassis, built, axle)
+        bars += [bar] if bar is not None else []
+    restraint = add_generic_joint(mbs, ground, chassis, c.cg, [1, 1, 0, 0, 0, 1],
+                                  name="static_restraint")
+    springs, loads = [], []
+    for corner in corners.values():
+        # lock (static) and brake linearisation (dynamic): a native RSDA wheel-carrier
+        springs.append(mbs.CreateTorsionalSpringDamper(
+            itemNumbers=[corner.carrier.body, corner.wheel.body],
+            position=list(map(float, corner.wheel.position)), axis=list(SPIN_AXIS),
+            stiffness=0.0, damping=0.0, show=False))
+        loads.append(mbs.AddLoad(LoadTorqueVector(markerNumber=mbs.AddMarker(
+            MarkerBodyRigid(bodyNumber=corner.carrier.body)), loadVector=[0.0, 0.0, 0.0])))
+    force = mbs.AddLoad(LoadForceVector(markerNumber=mbs.AddMarker(
+        MarkerBodyPosition(bodyNumber=chassis.body)), loadVector=[0.0, 0.0, 0.0]))
+    torque = mbs.AddLoad(LoadTorqueVector(markerNumber=mbs.AddMarker(
+        MarkerBodyRigid(bodyNumber=chassis.body)), loadVector=[0.0, 0.0, 0.0]))
+    # engine torque: a first-order lag, an Exudyn ODE1 coordinate (rates set once per step)
+    engine = mbs.AddNode(NodeGenericODE1(referenceCoordinates=[0.0], initialCoordinates=[0.0],
+                                         numberOfODE1Coordinates=1))
+    engine_object = mbs.AddObject(ObjectGenericODE1(nodeNumbers=[engine],
+                                                    systemMatrix=-np.eye(1), rhsVector=[0.0]))
+    return Car(params, chassis, corners, axle_of, steering, restraint, springs, loads, force,
+               torque, bars, dict(preloads), ground, engine, engine_object, keep)
+
+
+def _anti_roll_bar(mbs, chassis: Body, corners: list[Corner], axle: AxleParameters
+                   ) -> int | None:
+    left, right = corners
+    s = axle.suspension
+    point = s.anti_roll_bar.link_point or s.wheel_centre
+    return add_anti_roll_bar(mbs, chassis, left.carrier, right.carrier, point, mirror(point),
+                             s.anti_roll_bar)
+
+
+def rigid_car_wheel_loads(params: CarParameters, gravity: float) -> np.ndarray:
+    """Static wheel loads of a rigid car with its total CG, corner order [N] (the check the
+    static solve must meet for two axles): axle loads from the moment balance (a linear
+    distribution in x for more axles), halves per side."""
+    total, cg = whole_car_cg(params)
+    loads = axle_loads([a.x for a in params.axles], total * gravity, cg[0])
+    return np.repeat(np.array(loads) / 2.0, 2)
+
+
+def whole_car_cg(params: CarParameters) -> tuple[float, np.ndarray]:
+    """Total mass [kg] and its centre of gravity in the design frame [m]."""
+    parts = mass_points(params)
+    masses = np.array([m for m, _ in parts])
+    points = np.array([p for _, p in parts], float)
+    return float(masses.sum()), (masses[:, None] * points).sum(axis=0) / masses.sum()

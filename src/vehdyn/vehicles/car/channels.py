@@ -1,0 +1,171 @@
+"""Result channels of a car run, from the recorded coordinates and signals (SI, rad).
+
+Frames: global ISO 8855 (x forward at the start, y left, z up); "vehicle frame" is the car
+body's frame (x forward, y left, z up at design). Angles: roll, pitch, yaw are the ISO 8855
+z-y-x sequence (roll right side down +, pitch nose down +, yaw left +). Lie-group nodes store
+the rotation vector as coordinates and the body-frame angular velocity as velocity coordinates.
+Body-mount forces (CarDyn Figs. 5-6) are Exudyn's constraint and connector forces, the channels
+of each corner named by its suspension template; springs and dampers along their line,
+compression +.
+"""
+
+from __future__ import annotations
+
+import exudyn as exu
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from ... import registry
+from ...components.suspension.template import MountChannel
+from ...components.wheel import SPIN_AXIS
+from ...core.assembly import ROTATION, TRANSLATION
+from ...core.recorder import Recorder
+from ...vehicle_kind import Channels
+from .assembly import Car
+
+OV = exu.OutputVariableType
+SIDESLIP_MIN_SPEED = 0.3
+"""speed over ground below which the sideslip angle is undefined (NaN) [m/s]"""
+
+
+def mount_channels(car: Car) -> list[MountChannel]:
+    """Every body-mount, spring, damper and steering reaction channel of the car."""
+    out = []
+    for corner in car.corners.values():
+        template = registry.get("templates", car.axle_of[corner.name].suspension.template)
+        out += template.mount_channels(corner)
+    for corner in car.corners.values():
+        n = corner.name
+        for part, items in (("spring", corner.spring), ("damper", corner.damper)):
+            out += [MountChannel(f"{part}_{n}.force", "N",
+                                 f"{part} {n} force along its line, compression +", item,
+                                 OV.ForceLocal, None, -1.0) for item in items]
+    s = car.steering
+    # the constraint holds the wheel against the self-aligning torque: its reaction is the
+    # driver's torque, left +
+    out += [MountChannel("steering.wheel_torque", "N*m", "driver's steering-wheel torque "
+                         "(angle input), left +", s.angle_constraint, OV.Force, None, -1.0),
+            MountChannel("steering.shaft_torque", "N*m", "steering-shaft torque, left +",
+                         s.shaft, OV.Force, None, -1.0)]
+    return out
+
+
+def mount_forces(mbs, channels: list[MountChannel]) -> np.ndarray:
+    """Current values of the mount channels (parts of one element are summed later)."""
+    values = []
+    for m in channels:
+        try:
+            v = mbs.GetObjectOutput(m.item, m.output)
+        except (RuntimeError, ValueError):  # an inactive element (the angle constraint)
+            v = 0.0
+        values.append(m.sign * float(v if m.component is None else v[m.component]))
+    return np.array(values)
+
+
+def car_channels(mbs, car: Car, rec: Recorder, mounts: list[MountChannel],
+                 steering_mode: str = "angle") -> Channels:
+    """All channels of a run; with torque input the steering-wheel torque is the driver's
+    command."""
+    ch: Channels = {}
+    i = int(mbs.GetNodeODE2Index(car.chassis.node))
+    pos = car.chassis.position + rec.q[:, i + TRANSLATION]
+    r = Rotation.from_rotvec(rec.q[:, i + ROTATION])
+    yaw, pitch, roll = r.as_euler("ZYX").T
+    yaw = np.unwrap(yaw)  # a spinning car keeps counting turns
+    v_global = rec.v[:, i + TRANSLATION]
+    v_body = r.inv().apply(v_global)
+    a_body = r.inv().apply(rec.a[:, i + TRANSLATION])
+    w_body = rec.v[:, i + ROTATION]
+    for k, axis in enumerate("xyz"):
+        ch[f"chassis.{axis}"] = (pos[:, k], "m", f"car body CG {axis}, global")
+    for name, val, what in (("roll", roll, "right side down +"), ("pitch", pitch, "nose down +"),
+                            ("yaw", yaw, "to the left +")):
+        ch[f"chassis.{name}"] = (val, "rad", f"car body {name} angle (ISO 8855, {what})")
+    for k, name in enumerate(("roll_rate", "pitch_rate", "yaw_rate")):
+        ch[f"chassis.{name}"] = (w_body[:, k], "rad/s", f"car body {name.replace('_', ' ')}, "
+                                 "body frame")
+    ch["chassis.vx"] = (v_body[:, 0], "m/s", "CG velocity, vehicle frame x")
+    ch["chassis.vy"] = (v_body[:, 1], "m/s", "CG velocity, vehicle frame y")
+    speed = np.hypot(v_global[:, 0], v_global[:, 1])
+    ch["chassis.speed"] = (speed, "m/s", "speed over ground: CG speed in the road plane")
+    ch["chassis.sideslip"] = (sideslip(v_body, speed), "rad",
+                              "sideslip angle at the CG, atan2(vy, vx), unwrapped (NaN below "
+                              f"{SIDESLIP_MIN_SPEED:g} m/s)")
+    ch["chassis.ax"] = (a_body[:, 0], "m/s^2", "CG acceleration, vehicle frame x")
+    ch["chassis.ay"] = (a_body[:, 1], "m/s^2", "CG acceleration, vehicle frame y")
+    _steering_channels(ch, mbs, car, rec, pos, r)
+    _wheel_channels(ch, mbs, car, rec, r)
+    _mount_channels(ch, rec, mounts)
+    if steering_mode == "torque":
+        ch["steering.wheel_torque"] = (rec.extras["steering.input"], "N*m",
+                                       "driver's steering-wheel torque (torque input), left +")
+    sp = car.steering.params
+    ch["steering.rack_force"] = (ch["steering.shaft_torque"][0] * (1.0 + sp.power_assist_gain)
+                                 / sp.pinion_radius, "N", "axial force of pinion and assist on "
+                                 "the rack, steering left +")
+    return ch
+
+
+def sideslip(v_body: np.ndarray, speed: np.ndarray) -> np.ndarray:
+    """atan2(vy, vx) of the vehicle-frame CG velocity (n, 3), unwrapped over time so that a
+    spinning car keeps counting, NaN where the speed over ground is below
+    SIDESLIP_MIN_SPEED [rad]."""
+    beta = np.arctan2(v_body[:, 1], v_body[:, 0])
+    moving = speed >= SIDESLIP_MIN_SPEED
+    out = np.full(beta.shape, np.nan)
+    if moving.any():
+        out[moving] = np.unwrap(beta[moving])
+    return out
+
+
+def _steering_channels(ch: Channels, mbs, car: Car, rec: Recorder, chassis_pos,
+                       r: Rotation) -> None:
+    s = car.steering
+    j = int(mbs.GetNodeODE2Index(s.rack.node))
+    rack = s.rack.position + rec.q[:, j + TRANSLATION]
+    rel = r.inv().apply(rack - chassis_pos)[:, 1] - (s.rack.position - car.chassis.position)[1]
+    ch["steering.wheel_angle"] = (rec.q[:, int(mbs.GetNodeODE2Index(s.wheel_node))], "rad",
+                                  "steering-wheel angle, left +")
+    ch["steering.rack_travel"] = (rel, "m", "rack travel relative to the body, to the left +")
+    ch["steering.throttle"] = (rec.extras["steering.throttle"], "1", "throttle pedal [0, 1]")
+    ch["steering.brake"] = (rec.extras["steering.brake"], "1", "brake pedal [0, 1]")
+    ch["engine.torque"] = (rec.extras["engine.torque"], "N*m",
+                           "engine torque (first-order lag)")
+
+
+def _wheel_channels(ch: Channels, mbs, car: Car, rec: Recorder, r_chassis: Rotation) -> None:
+    x = rec.extras
+    for k, (n, corner) in enumerate(car.corners.items()):
+        i = int(mbs.GetNodeODE2Index(corner.wheel.node))
+        r_w = Rotation.from_rotvec(rec.q[:, i + ROTATION])
+        spin_axis = r_w.apply(SPIN_AXIS)
+        axis_body = r_chassis.inv().apply(spin_axis)
+        omega = (r_w.apply(rec.v[:, i + ROTATION]) * spin_axis).sum(axis=1)
+        ch[f"wheel_{n}.steer_angle"] = (np.arctan2(-axis_body[:, 0], axis_body[:, 1]), "rad",
+                                        f"wheel {n} steer (toe) angle to the body, left +")
+        ch[f"wheel_{n}.camber"] = (-corner.side * np.arcsin(np.clip(axis_body[:, 2], -1, 1)),
+                                   "rad", f"wheel {n} camber to the body, top outwards +")
+        for q, u, d in (("fx", "N", "longitudinal tyre force"),
+                        ("fy", "N", "lateral tyre force"), ("fz", "N", "vertical tyre force"),
+                        ("mz", "N*m", "tyre self-aligning torque")):
+            ch[f"wheel_{n}.{q}"] = (x[f"tire.{q}"][:, k], u, f"wheel {n} {d}, contact frame")
+        ch[f"wheel_{n}.omega"] = (omega, "rad/s", f"wheel {n} spin rate, rolling forward +")
+        ch[f"wheel_{n}.slip"] = (x["tire.sx"][:, k], "1", f"wheel {n} longitudinal slip "
+                                 "(Rill), driving +")
+        ch[f"wheel_{n}.slip_angle"] = (np.arctan2(x["tire.vy"][:, k],
+                                                  np.abs(x["tire.vx"][:, k])), "rad",
+                                       f"wheel {n} slip angle atan(vy/|vx|) of the contact "
+                                       "point (ISO 8855)")
+        ch[f"wheel_{n}.drive_torque"] = (x["wheel.drive_torque"][:, k], "N*m",
+                                         f"wheel {n} drive torque")
+        ch[f"wheel_{n}.brake_torque"] = (x["wheel.brake_torque"][:, k], "N*m",
+                                         f"wheel {n} brake torque on the wheel")
+
+
+def _mount_channels(ch: Channels, rec: Recorder, mounts: list[MountChannel]) -> None:
+    values = rec.extras["mounts"]
+    for k, m in enumerate(mounts):
+        if m.channel in ch:  # a second part (nonlinear) of the same spring or damper
+            ch[m.channel] = (ch[m.channel][0] + values[:, k], m.unit, m.description)
+        else:
+            ch[m.channel] = (values[:, k], m.unit, m.description)

@@ -1,0 +1,31 @@
+"""The vehicle kind 'car': any wheeled vehicle assembled from suspension templates by its
+model file (vehicles.car.params), run by the one runtime."""
+
+from __future__ import annotations
+
+from ...errors import InputError
+from ...vehicle_kind import BuildContext
+from .kpis import manoeuvre_kpis
+from .params import CarParameters
+from .plots import plot_car
+from .vehicle import CarVehicle
+
+
+class CarKind:
+    """Kind 'car' (registry group 'vehicle_kinds')."""
+
+    tag = "car"
+    parameters = CarParameters
+
+    def check(self, scenario, params: CarParameters) -> None:
+        if scenario.points:
+            raise InputError("a car model has no [points] table to record", key="points")
+
+    def build(self, context: BuildContext, params: CarParameters) -> CarVehicle:
+        return CarVehicle(context, params)
+
+    def kpis(self, data, scenario, params: CarParameters):
+        return manoeuvre_kpis(data, scenario, params)
+
+    def plot(self, result, path) -> None:
+        plot_car(result, path)

@@ -1,0 +1,222 @@
+"""A car built into Exudyn, as the runtime drives it (vehdyn.vehicle_kind.Vehicle): its static
+mode and the spring-preload trim, initial state, loads per step, records and channels."""
+
+from __future__ import annotations
+
+import exudyn as exu
+import numpy as np
+
+from ...components.aero import aero_loads
+from ...components.driveline import engine_speed, engine_target_torque
+from ...components.wheel import SPIN_AXIS
+from ...core.assembly import TRANSLATION
+from ...core.dae import DaeReport
+from ...core.recorder import Recorder
+from ...driver.inputs import DriverInputs, VehicleState
+from ...driver.spec import DriverRun, DriverView
+from ...tire.model import load_tires
+from ...vehicle_kind import BuildContext, Channels
+from .assembly import Car, build_car, rigid_car_wheel_loads
+from .channels import car_channels, mount_channels, mount_forces
+from .info import car_info
+from .loads import SPIN, CarLoads
+from .params import CarParameters
+from .single_track import car_single_track
+
+TRIM_TOLERANCE = 1e-4
+"""spring length off design after trimming [m]"""
+
+
+class CarVehicle:
+    """A car in an Exudyn system: the car's handles, its tyres and its per-step loads.
+
+    Args:
+        context: what the runtime gives to build; params: the car
+        preloads: spring preloads from an earlier trim [N] (None: estimate, then trim)
+    """
+
+    def __init__(self, context: BuildContext, params: CarParameters,
+                 preloads: dict[str, float] | None = None):
+        mbs, s = context.mbs, context.scenario
+        self.params, self.scenario, self.gravity = params, s, context.gravity
+        self.car: Car = build_car(mbs, params, context.gravity, preloads)
+        self.tire_model, self.tire_params = load_tires(
+            [self.car.axle_of[n].wheel.tire for n in self.car.corners])
+        self.tires = self.tire_model.element(mbs, self.car.ground, self.car.wheels, SPIN_AXIS,
+                                             self.tire_params, context.road)
+        self.mounts = mount_channels(self.car)
+        self.bodies = self.car.bodies
+        n = len(self.car.corners)
+        self.record_shapes = {
+            **{f"tire.{k}": (n,) for k in ("fx", "fy", "fz", "mz", "sx", "vx", "vy")},
+            "wheel.drive_torque": (n,), "wheel.brake_torque": (n,), "wheel.relative_spin": (n,),
+            "steering.input": (), "steering.throttle": (), "steering.brake": (),
+            "engine.torque": (), "mounts": (len(self.mounts),)}
+        self.loads: CarLoads | None = None
+
+    def bind(self, mbs) -> None:
+        self.tires.bind(mbs)
+        self.loads = CarLoads(mbs, self.car, self.tires, self.scenario.driver.steering_mode,
+                              self.scenario.wind)
+
+    # -- static ---------------------------------------------------------------------------
+    def set_static_mode(self, mbs, static: bool) -> None:
+        self.car.set_static_mode(mbs, static)
+        if static:
+            self.tires.set_static(mbs)
+            mbs.SetObjectParameter(self.car.steering.angle_constraint, "activeConnector", True)
+            mbs.SetObjectParameter(self.car.steering.angle_constraint, "offset", 0.0)
+        else:
+            self.tires.springs.invalidate()  # the run writes its own tyre springs
+            mbs.SetObjectParameter(self.car.steering.angle_constraint, "activeConnector",
+                                   self.scenario.driver.steering_mode == "angle")
+
+    def spring_extensions(self, mbs) -> dict[str, float]:
+        """Spring length minus design length per corner in the current state [m]."""
+        out = {}
+        for n, corner in self.car.corners.items():
+            item = corner.spring[0]
+            length = mbs.GetObjectOutput(item, exu.OutputVariableType.Distance)
+            out[n] = float(length - mbs.GetObjectParameter(item, "referenceLength"))
+        return out
+
+    def trim(self, mbs) -> bool:
+        """Correct the spring preloads until every spring sits at its design length (design
+        ride height); True when they changed (another static solve is due)."""
+        extension = self.spring_extensions(mbs)
+        if max(abs(x) for x in extension.values()) < TRIM_TOLERANCE:
+            return False
+        for n, corner in self.car.corners.items():  # extended: the preload lifts too high
+            self.car.preloads[n] -= corner.spring_params.stiffness * extension[n]
+            mbs.SetObjectParameter(corner.spring[0], "force", -self.car.preloads[n])
+        return True
+
+    def static_wheel_loads(self, mbs) -> np.ndarray:
+        """Vertical forces of the static tyre springs in the current state, corner order [N]."""
+        q = mbs.systemData.GetODE2Coordinates()
+        pos = self.tires.wheel_kinematics(q, np.zeros_like(q))[0]
+        return self.tires.springs.spring_forces(pos, np.zeros_like(pos))[:, 2]
+
+    def info(self, mbs, dae: DaeReport, static_wheel_loads) -> dict:
+        return car_info(mbs, self, static_wheel_loads, dae)
+
+    def rigid_car_wheel_loads(self) -> np.ndarray:
+        """Static wheel loads of the car as one rigid body on its wheels [N] (for info)."""
+        return rigid_car_wheel_loads(self.params, self.gravity)  # the module function
+
+    # -- run ------------------------------------------------------------------------------
+    def set_initial_velocities(self, mbs, scenario) -> None:
+        """All bodies at the initial speed along x (and the initial vertical velocity), the
+        wheels rolling at their tyre's dynamic radius."""
+        v0 = scenario.initial_speed
+        v = np.zeros(mbs.systemData.GetODE2Coordinates().shape)
+        for body in self.bodies:
+            i = int(mbs.GetNodeODE2Index(body.node))
+            v[i + TRANSLATION] = (v0, 0.0, scenario.initial_vertical_velocity)
+        q = mbs.systemData.GetODE2Coordinates()
+        radii = self.tires.unloaded_radii
+        for wheel, r0 in zip(self.car.wheels, radii, strict=True):
+            i = int(mbs.GetNodeODE2Index(wheel.node))
+            height = wheel.position[2] + q[i + TRANSLATION[2]]
+            v[i + SPIN] = v0 / ((2.0 * r0 + height) / 3.0)  # Rill's dynamic radius
+        mbs.systemData.SetODE2Coordinates_t(v, configuration=exu.ConfigurationType.Initial)
+
+    def driver_view(self) -> DriverView:
+        p = self.params
+        return DriverView(p.wheelbase, p.footprint(), car_single_track(p, self.gravity))
+
+    def start_in_steady_drive(self, mbs, driver: DriverRun, scenario) -> None:
+        """Start the speed controller and the engine torque state in the steady state that
+        holds the initial speed on a level road (steady_drive), so that the car does not sag
+        before the manoeuvre while the controller winds up from zero throttle."""
+        if scenario.initial_speed <= 0.0 or not driver.controls_speed_at_start:
+            return
+        drive = self.steady_drive(scenario.initial_speed, scenario.wind.velocity(0.0))
+        if drive is None:
+            return
+        engine_torque, throttle = drive
+        driver.start_speed_controller_at(throttle)
+        i = int(mbs.GetNodeODE1Index(self.car.engine_node))
+        for config in (exu.ConfigurationType.Initial, exu.ConfigurationType.Current):
+            x = mbs.systemData.GetODE1Coordinates(configuration=config)
+            x[i] = engine_torque
+            mbs.systemData.SetODE1Coordinates(x, configuration=config)
+
+    def level_road_resistance(self, speed: float, wind_xy) -> tuple[float, np.ndarray,
+                                                                     np.ndarray]:
+        """Steady straight driving on a level road at `speed` [m/s]: the drive force the
+        tyres must give, aerodynamic drag plus rolling resistance fR Fz of each tyre [N], and
+        each tyre's loaded and dynamic radius, corner order [m] (static loads less the
+        aerodynamic lift on the first and last axle, loaded radius r0 - Fz / cz, dynamic
+        radius (2 r0 + rS) / 3); wind_xy: global wind [m/s]."""
+        p, model = self.params, self.tire_model
+        aero = aero_loads(p.aero, speed, 0.0, 0.0, wind_xy)
+        lift = np.zeros(len(self.car.corners))
+        lift[:2] += aero.fz_front / 2.0
+        lift[-2:] += aero.fz_rear / 2.0
+        fz = rigid_car_wheel_loads(p, self.gravity) - lift
+        rolling = sum(model.rolling_resistance(t) * f for t, f in zip(self.tire_params, fz,
+                                                                       strict=True))
+        r0 = np.array([model.unloaded_radius(t) for t in self.tire_params])
+        loaded = r0 - fz / np.array([model.vertical_stiffness(t) for t in self.tire_params])
+        return -aero.fx + rolling, loaded, (2.0 * r0 + loaded) / 3.0
+
+    def steady_drive(self, speed: float, wind_xy) -> tuple[float, float] | None:
+        """Engine torque [N*m] and throttle [-] that hold `speed` [m/s] on a level road, from
+        the drive force of level_road_resistance through the driveline: the wheel torques
+        (split by the differentials) over the loaded radii give the force (each tyre's
+        contact force acts at its loaded radius, and its rolling-resistance torque fR Fz rS
+        is carried in the force), the engine torque is their sum over ratio and efficiency,
+        and the throttle the one whose steady engine torque that is at the engine speed of
+        wheels rolling at the dynamic radius. None when the engine cannot hold the speed
+        (above its cut-off speed)."""
+        d = self.params.driveline
+        force, loaded, dynamic = self.level_road_resistance(speed, wind_xy)
+        shares = np.array(self.loads.drive_shares)
+        wheel_torque = force / float(np.sum(shares / loaded))
+        engine_torque = wheel_torque / (d.total_ratio
+                                        * (d.efficiency if wheel_torque > 0 else 1.0))
+        omega = engine_speed(d, (speed / dynamic).tolist(), self.loads.drive_shares)
+        e = d.engine
+        if omega > e.max_speed:
+            return None
+        full = e.full_load_torque(max(omega, e.idle_speed))
+        throttle = min(1.0, max(0.0, (engine_torque + e.drag_torque) / (full + e.drag_torque)))
+        return engine_target_torque(e, throttle, omega), throttle
+
+    def state(self, t: float, q, v) -> VehicleState:
+        return self.loads.vehicle_state(t, q, v)
+
+    def apply(self, mbs, t: float, q, v, inputs: DriverInputs) -> None:
+        self.loads.apply(mbs, t, q, v, inputs)
+
+    def record(self, mbs) -> dict[str, np.ndarray]:
+        loads, out, contact = self.loads, self.tires.outputs, self.tires.last
+        return {"tire.fx": out.fx, "tire.fy": out.fy, "tire.fz": out.fz, "tire.mz": out.mz,
+                "tire.sx": out.sx, "tire.vx": contact.vx, "tire.vy": contact.vy,
+                "wheel.drive_torque": loads.drive_torques,
+                "wheel.brake_torque": loads.brake_torques,
+                "wheel.relative_spin": loads.relative_spin,
+                "steering.input": loads.inputs.steering,
+                "steering.throttle": loads.inputs.throttle,
+                "steering.brake": loads.inputs.brake, "engine.torque": loads.engine_torque,
+                "mounts": mount_forces(mbs, self.mounts)}
+
+    def attributes(self, data) -> dict:
+        """Steered corners; the cones of an ISO course, global [m], and the body footprint
+        (reach ahead of and behind the CG, width [m]) for the path figure."""
+        steered = next(a for a in self.params.axles if a.steered).corner_label
+        out = {"steered_corners": f"{steered}L {steered}R"}
+        follow = self.scenario.driver.path_following
+        course = follow.path.course(self.params.chassis.overall_width) if follow else None
+        if course is None or data.sizes.get("time", 0) == 0:
+            return out
+        x0, y0 = float(data["chassis.x"][0]), float(data["chassis.y"][0])
+        ahead, behind, width = self.params.footprint()
+        return {**out, "course_cones_x": course.cones[:, 0] + follow.path.course_start + x0,
+                "course_cones_y": course.cones[:, 1] + y0, "footprint_ahead": ahead,
+                "footprint_behind": behind, "footprint_width": width}
+
+    def channels(self, mbs, recorder: Recorder) -> Channels:
+        return car_channels(mbs, self.car, recorder, self.mounts,
+                            self.scenario.driver.steering_mode)

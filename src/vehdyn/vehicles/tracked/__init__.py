@@ -1,0 +1,1 @@
+"""Tracked vehicles (kind "tracked"): a hull on road-wheel stations."""

@@ -1,0 +1,43 @@
+"""The vehicle kind 'tracked': a hull on trailing-arm road-wheel stations (the PT-91 of
+seed 003), run by the one runtime."""
+
+from __future__ import annotations
+
+from ...errors import InputError
+from ...vehicle_kind import BuildContext
+from .kpis import KPI_UNITS, tracked_kpis
+from .params import TrackedVehicleParameters
+from .plots import plot_tracked
+from .vehicle import TrackedVehicleRun
+
+
+class TrackedKind:
+    """Kind 'tracked' (registry group 'vehicle_kinds')."""
+
+    tag = "tracked"
+    parameters = TrackedVehicleParameters
+
+    def check(self, scenario, params: TrackedVehicleParameters) -> None:
+        d = scenario.driver
+        steered = d.path_following is not None or d.steering.shape != "constant" or \
+            d.steering.value != 0.0 or d.steering_mode != "angle"
+        if steered:
+            raise InputError("a tracked vehicle of this kind drives straight: no steering "
+                             "signal or path following", key="driver")
+        if scenario.solver.stop is not None:
+            raise InputError("a tracked run keeps its speed: stopping at standstill is for "
+                             "car runs", key="solver.stop")
+        missing = [p for p in scenario.points or [] if p not in params.points]
+        if missing:
+            raise InputError(f"hull points {missing} are not defined in the model's [points]",
+                             key="points")
+
+    def build(self, context: BuildContext, params: TrackedVehicleParameters):
+        return TrackedVehicleRun(context, params)
+
+    def kpis(self, data, scenario, params):
+        kpis, notes = tracked_kpis(data)
+        return kpis, dict(KPI_UNITS), notes
+
+    def plot(self, result, path) -> None:
+        plot_tracked(result, path)

@@ -1,0 +1,121 @@
+"""A tracked vehicle built into Exudyn, as the runtime drives it (vehdyn.vehicle_kind.Vehicle):
+static mode with its restraint and vertical ground springs, initial state, loads per step,
+records and channels."""
+
+from __future__ import annotations
+
+import math
+
+import exudyn as exu
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from ...core.assembly import ROTATION, TRANSLATION
+from ...core.dae import DaeReport
+from ...core.recorder import Recorder
+from ...driver.inputs import DriverInputs, VehicleState
+from ...driver.spec import DriverRun, DriverView
+from ...road.disc_contact import DiscGroundContact
+from ...road.profile import stacked_segments
+from ...vehicle_kind import BuildContext, Channels
+from .assembly import build_tracked_vehicle, station_names, wheel_positions_xy
+from .channels import tracked_channels
+from .info import tracked_info
+from .loads import TrackedLoads
+from .params import TrackedVehicleParameters
+
+
+class TrackedVehicleRun:
+    """A tracked vehicle in an Exudyn system: its handles, ground contact and loads.
+
+    Args:
+        context: what the runtime gives to build; params: the vehicle
+    """
+
+    def __init__(self, context: BuildContext, params: TrackedVehicleParameters):
+        self.params, self.scenario, self.gravity = params, context.scenario, context.gravity
+        xy = wheel_positions_xy(params)
+        profiles = [context.road.profile_under(float(y)) for y in xy[:, 1]]
+        heights = [float(p.height(x)[0]) for p, x in zip(profiles, xy[:, 0], strict=True)]
+        self.handles = build_tracked_vehicle(context.mbs, params, context.gravity, heights)
+        self.contact = DiscGroundContact(stacked_segments(profiles),
+                                         self.handles.contact_parameters())
+        self.bodies = self.handles.bodies
+        self.record_shapes = {"wheel.force": (len(self.handles.stations), 3),
+                              "drive.force": ()}
+        self.points = (list(params.points) if self.scenario.points is None
+                       else list(self.scenario.points))
+        self.loads: TrackedLoads | None = None
+
+    def bind(self, mbs) -> None:
+        self.loads = TrackedLoads(mbs, self.handles, self.contact)
+        self._hull = int(mbs.GetNodeODE2Index(self.handles.hull.node))
+
+    def set_static_mode(self, mbs, static: bool) -> None:
+        self.handles.set_static_mode(mbs, static)
+
+    def trim(self, mbs) -> bool:
+        return False  # the torsion bars are preloaded for the design state already
+
+    def static_wheel_loads(self, mbs) -> np.ndarray:
+        """Ground normal force of each station in the current state, from the contact law,
+        station order L1..Ln, R1..Rn [N]."""
+        q = mbs.systemData.GetODE2Coordinates()
+        v = np.zeros_like(q)
+        pos, vel = self.loads.wheel_states(q, v)
+        return self.loads.contact.forces(pos, vel).normal_force
+
+    def info(self, mbs, dae: DaeReport, static_wheel_loads) -> dict:
+        return {**tracked_info(mbs, self.handles, dae),
+                "static_wheel_loads": {n: float(f) for n, f in
+                                       zip(station_names(self.params), static_wheel_loads,
+                                           strict=True)}}
+
+    def set_initial_velocities(self, mbs, scenario) -> None:
+        """Every body at the initial speed along x and the initial vertical velocity."""
+        v = np.zeros(mbs.systemData.GetODE2Coordinates().shape)
+        for body in self.bodies:
+            i = int(mbs.GetNodeODE2Index(body.node))
+            v[i + TRANSLATION] = (scenario.initial_speed, 0.0,
+                                  scenario.initial_vertical_velocity)
+        mbs.systemData.SetODE2Coordinates_t(v, configuration=exu.ConfigurationType.Initial)
+
+    def driver_view(self) -> DriverView:
+        xs = self.params.road_wheels.x_positions
+        length = max(xs) - min(xs)
+        return DriverView(length, (length / 2, length / 2, self.params.road_wheels.track_gauge))
+
+    def start_in_steady_drive(self, mbs, driver: DriverRun, scenario) -> None:
+        """Start the speed controller at the demand that overcomes the tracks' motion
+        resistance (rolling resistance of the weight) on level ground."""
+        if scenario.initial_speed <= 0.0 or not driver.controls_speed_at_start:
+            return
+        weight = self.params.hull.mass_total * self.gravity
+        resistance = self.params.contact.rolling_resistance * weight
+        driver.start_speed_controller_at(resistance / self.params.drive.max_force)
+
+    def state(self, t: float, q, v) -> VehicleState:
+        """The hull's CG; vx, vy in the heading frame on the road plane (x along the hull's
+        heading, horizontal): a tank's speed over its path does not change as the hull
+        pitches over an obstacle."""
+        i = self._hull
+        pos = self.handles.hull.position + q[i + TRANSLATION]
+        r = Rotation.from_rotvec(q[i + ROTATION])
+        vx_g, vy_g = float(v[i]), float(v[i + 1])
+        yaw = float(r.as_euler("ZYX")[0])
+        c, s = math.cos(yaw), math.sin(yaw)
+        yaw_rate = float(r.apply(v[i + ROTATION])[2])
+        return VehicleState(t, float(pos[0]), float(pos[1]), yaw, c * vx_g + s * vy_g,
+                            -s * vx_g + c * vy_g, yaw_rate, 0.0, math.hypot(vx_g, vy_g))
+
+    def apply(self, mbs, t: float, q, v, inputs: DriverInputs) -> None:
+        self.loads.apply(mbs, q, v, inputs)
+
+    def record(self, mbs) -> dict[str, np.ndarray]:
+        return {"wheel.force": self.loads.wheel_force, "drive.force": self.loads.drive_force}
+
+    def attributes(self, data) -> dict:
+        return {"stations": " ".join(station_names(self.params))}
+
+    def channels(self, mbs, recorder: Recorder) -> Channels:
+        return tracked_channels(mbs, self.handles, recorder, self.points)
