@@ -16,6 +16,10 @@ from typing import Annotated
 import pint
 from pydantic import AfterValidator, BeforeValidator, Field
 
+STANDARD_GRAVITY = 9.80665
+"""standard acceleration of gravity (ISO 80000-3) [m/s^2]: for rigs without a scenario and
+for expressing accelerations in g"""
+
 _REGISTRY = pint.UnitRegistry()
 _REGISTRY.define("rpm = revolution / minute")
 
@@ -171,6 +175,18 @@ def unit_factor(unit: str, kind: str | None = None) -> float:
         raise ValueError(f"{unit!r} is not a unit of {kind.replace('_', ' ')} (expected e.g. "
                          f"'{SI_UNITS[kind] or '1'}')")
     return float(q.to_base_units().magnitude)
+
+
+def fraction_of(unit: str, full_scale: str) -> float:
+    """How much of the quantity `full_scale` ('120 bar') one `unit` ('bar') is [-].
+
+    Raises:
+        ValueError: an unknown unit, or a full scale of another dimension
+    """
+    one, full = _unit(unit), parse_quantity(full_scale)
+    if isinstance(full, int | float) or one.dimensionality != full.dimensionality:
+        raise ValueError(f"full scale {quote(full_scale)} is not in units of {quote(unit)}")
+    return float((one / full).to("dimensionless").magnitude)
 
 
 def same_dimension(unit_a: str, unit_b: str) -> bool:

@@ -34,12 +34,11 @@ def test_deceleration_is_the_sliding_friction(run):
     t = ds["time"].values
     window = (t > 1.0) & (ds["chassis.vx"].values > 2.0)
     mu = sim.scenario.road.mu
-    p = sim.params
+    p = sim.model
     sliding = np.zeros(window.sum())
     peak = np.zeros(window.sum())
-    for c, wheel in zip(("FL", "FR", "RL", "RR"), (p.front_wheels, p.front_wheels,
-                                                    p.rear_wheels, p.rear_wheels), strict=True):
-        tire = load_tire(wheel.tire)
+    for c, corner_axle in sim.vehicle.car.axle_of.items():
+        tire = load_tire(corner_axle.wheel.tire)
         law = at_load(tire.law().longitudinal, ds[f"wheel_{c}.fz"].values[window] / tire.FzN,
                       mu / tire.mu0)
         sliding += law.FS

@@ -146,9 +146,9 @@ def test_drag_slows_the_coasting_car_as_the_analytic_coast_down_says():
     # rolling resistance alone: constant deceleration a0, read off the drag-free run
     a0 = (v_free[0] - v_free[-1]) / (t[-1] - t[0])
     info = sim.info()
-    p = sim.params
+    p = sim.model
     r = 0.31
-    spin = 2 * (p.front_wheels.spin_inertia + p.rear_wheels.spin_inertia)
+    spin = sum(2 * axle.wheel.spin_inertia for axle in p.axles)
     m_eff = info["total_mass"] + spin / r**2  # the wheels' spin adds to the inertia
     a = p.aero
     k = 0.5 * a.air_density * a.drag_coefficient * a.frontal_area / m_eff

@@ -22,7 +22,8 @@ ROADS = [FlatRoad(mu0=1.0), MuSplitRoad(mu0=1.0, mu_left=1.0, mu_right=0.3, spli
 def _tire_set(road, dynamics, combination):
     mbs = exu.SystemContainer().AddSystem()
     ground = mbs.CreateGround()
-    wheels = [asm.add_rigid_body(mbs, f"w{k}", (0.0, 0.0, 0.3), asm.body_inertia(20, [1, 1, 1]))
+    wheels = [asm.add_rigid_body(mbs, f"w{k}", (0.0, 0.0, 0.3), asm.body_inertia(20, [1, 1, 1]),
+                                 (0.0, 0.0, -9.81))
               for k in range(4)]
     return TireSet(mbs, ground, wheels, (0, 1, 0), [TIRES[0], TIRES[0], TIRES[1], TIRES[1]],
                    road, dynamics, combination)

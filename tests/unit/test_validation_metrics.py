@@ -19,7 +19,7 @@ from vehdyn.analysis.validation_metrics import (
     iso18571_rating,
     magnitude_error,
     normalised_rms_error,
-    peak,
+    peak_and_time,
     peak_error,
     phase_alignment,
     phase_score,
@@ -47,7 +47,7 @@ def _response(t):
 
 
 def test_peak_is_signed_value_of_largest_magnitude():
-    assert peak(np.array([0.0, 1.0, 2.0]), np.array([1.0, -3.0, 2.0])) == (-3.0, 1.0)
+    assert peak_and_time(np.array([0.0, 1.0, 2.0]), np.array([1.0, -3.0, 2.0])) == (-3.0, 1.0)
 
 
 def test_peak_error_relative_value_and_time():

@@ -19,8 +19,8 @@ from typing import NamedTuple
 import numpy as np
 
 from ..driver.iso_tracks import ConeCourse, cone_clearances, lanes_missed
+from ..units import STANDARD_GRAVITY
 
-STANDARD_GRAVITY = 9.80665
 """g [m/s^2] for the deg/g conversion."""
 
 _RAD_PER_G_TO_DEG_PER_G = math.degrees(1.0) * STANDARD_GRAVITY

@@ -126,7 +126,7 @@ def _sample_interval(t: np.ndarray, n: int) -> float:
 # --------------------------------------------------------------------------------------------
 
 
-def peak(t: np.ndarray, y: np.ndarray) -> tuple[float, float]:
+def peak_and_time(t: np.ndarray, y: np.ndarray) -> tuple[float, float]:
     """Signed value of largest magnitude and the time of its first occurrence.
 
     Args:
@@ -162,8 +162,8 @@ def peak_error(t: np.ndarray, meas: np.ndarray, sim: np.ndarray) -> PeakError:
         sim: simulated signal [unit of the signal]
     """
     meas, sim = _pair(meas, sim)
-    p_meas, t_meas = peak(t, meas)
-    p_sim, t_sim = peak(t, sim)
+    p_meas, t_meas = peak_and_time(t, meas)
+    p_sim, t_sim = peak_and_time(t, sim)
     relative = (p_sim - p_meas) / abs(p_meas) if p_meas != 0.0 else math.nan
     return PeakError(float(relative), t_sim - t_meas)
 
@@ -579,8 +579,8 @@ def compare(t: np.ndarray, meas: np.ndarray, sim: np.ndarray) -> dict[str, float
     rating = iso18571_rating(t, meas, sim)
     errors = peak_error(t, meas, sim)
     return {
-        "peak_meas": peak(t, meas)[0],
-        "peak_sim": peak(t, sim)[0],
+        "peak_meas": peak_and_time(t, meas)[0],
+        "peak_sim": peak_and_time(t, sim)[0],
         "peak_value_error": errors.relative_value,
         "peak_time_error": errors.time,
         "rms_error": rms_error(meas, sim),

@@ -55,8 +55,7 @@ def body_inertia(mass: float, inertia_com, com_offset=(0.0, 0.0, 0.0)) -> RigidB
     return RigidBodyInertia(float(mass), tensor).Translated(list(map(float, com_offset)))
 
 
-def add_rigid_body(mbs, name: str, position, inertia: RigidBodyInertia,
-                   gravity=(0.0, 0.0, -9.81)) -> Body:
+def add_rigid_body(mbs, name: str, position, inertia: RigidBodyInertia, gravity) -> Body:
     """Add a rigid body whose node sits at global `position` [m] (unrotated reference).
 
     Args:

@@ -14,7 +14,7 @@ import pandas as pd
 from pydantic import PrivateAttr
 
 from ..config import Strict
-from ..units import _REGISTRY, SI_UNITS, Real
+from ..units import Real, fraction_of, unit_factor
 
 
 class TableSpec(Strict):
@@ -48,7 +48,7 @@ class TableSpec(Strict):
         raw = frame[self.time_column].to_numpy(dtype=float)
         if self.time_from_first_row:  # the file's first time, not the first complete row
             raw = raw - first_time(self.file, self.time_column, base)
-        time = raw * unit_factor(self.time_unit, "s") + self.time_offset
+        time = raw * unit_factor(self.time_unit, "time") + self.time_offset
         if time.size < 2 or np.any(np.diff(time) <= 0.0):
             raise ValueError(f"{self.file}: column {self.time_column!r} must rise strictly "
                              "(at least 2 rows)")
@@ -57,12 +57,11 @@ class TableSpec(Strict):
             self._unit_factor(kind)
 
     def _unit_factor(self, kind: str) -> float:
-        want = SI_UNITS[kind] or "dimensionless"
+        """SI per unit of the column; with full_scale, per full scale (a pedal from a
+        pressure: 'bar' over '120 bar')."""
         if self.full_scale is None:
-            return unit_factor(self.unit or want, want)
-        ratio = _REGISTRY.Quantity(1.0, self.unit or "dimensionless") / \
-            _REGISTRY.Quantity(self.full_scale)
-        return _factor_of(ratio, want)
+            return unit_factor(self.unit, kind)
+        return fraction_of(self.unit, self.full_scale)
 
     def __call__(self, t: float) -> float:
         """Value at time t [s] of the table's clock, ends held [SI]."""
@@ -97,18 +96,3 @@ def read_columns(file: str, columns: tuple[str, ...], base: Path | None) -> pd.D
     return frame[list(columns)].apply(pd.to_numeric, errors="coerce").dropna()
 
 
-def unit_factor(unit: str, want: str) -> float:
-    """Factor from `unit` to the SI unit `want` [-]; ValueError for a unit of another
-    dimension."""
-    try:
-        q = _REGISTRY.Quantity(1.0, unit)
-    except Exception as exc:  # pint raises several unrelated types for bad strings
-        raise ValueError(f"unknown unit {unit!r}") from exc
-    return _factor_of(q, want)
-
-
-def _factor_of(q, want: str) -> float:
-    target = _REGISTRY.Quantity(1.0, want)
-    if q.dimensionality != target.dimensionality:
-        raise ValueError(f"unit {q.units} does not convert to {want}")
-    return float(q.to(want).magnitude)

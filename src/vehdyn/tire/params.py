@@ -18,7 +18,7 @@ from ..paths import is_file
 from ..resources import builtin
 from ..units import Damping, Dimensionless, Force, Length, Speed, Stiffness
 from .dynamics import TreadParameters
-from .tmeasy import Characteristic, TMeasyParameters
+from .tmeasy import DirectionCurve, TMeasyParameters
 
 PositiveForcePair = Annotated[list[Annotated[Force, Field(gt=0.0)]],
                               Field(min_length=2, max_length=2)]
@@ -53,9 +53,9 @@ class CharacteristicSpec(Strict):
                 raise ValueError("dF0 * sM must be at least FM (else F overshoots FM before sM)")
         return self
 
-    def to_law(self) -> Characteristic:
+    def to_law(self) -> DirectionCurve:
         """Plain SI tuples for the force law."""
-        return Characteristic(tuple(self.dF0), tuple(self.FM), tuple(self.sM), tuple(self.FS),
+        return DirectionCurve(tuple(self.dF0), tuple(self.FM), tuple(self.sM), tuple(self.FS),
                               tuple(self.sS))
 
 

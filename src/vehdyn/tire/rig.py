@@ -20,6 +20,7 @@ from exudyn.itemInterface import LoadForceVector, MarkerBodyPosition, SpringDamp
 from ..core import assembly as asm
 from ..core.solver import SolverParameters, dynamic_settings
 from ..road.surface import FlatRoad, Road
+from ..units import STANDARD_GRAVITY
 from .exudyn_tires import TireSet
 from .params import TireParameters
 
@@ -66,7 +67,8 @@ def build_rig(tire: TireParameters, fz, speed, long_slip, slip_angle, step: floa
     for k in range(len(fz)):
         z0 = tire.unloaded_radius - fz[k] / tire.vertical_stiffness
         wheel = asm.add_rigid_body(mbs, f"wheel{k}", (0.0, 3.0 * k, z0),
-                                   asm.body_inertia(WHEEL_MASS, WHEEL_INERTIA), (0, 0, -9.81))
+                                   asm.body_inertia(WHEEL_MASS, WHEEL_INERTIA),
+                                   (0.0, 0.0, -STANDARD_GRAVITY))
         omegas.append(0.0 if spin == "locked" else _spin_for(tire, z0, speed[k], sx[k]))
         _carrier(mbs, ground, wheel, speed[k], -speed[k] * np.tan(alpha[k]), omegas[-1],
                  fz[k], push[k], spin)
@@ -152,7 +154,7 @@ def _carrier(mbs, ground, wheel, vx, vy, omega, fz, push, spin: Spin) -> None:
                                         position=list(wheel.position), axis=[0, 1, 0],
                                         damping=5e4, velocityOffset=omega,
                                         unlimitedRotations=False, show=False)
-    weight = WHEEL_MASS * 9.81
+    weight = WHEEL_MASS * STANDARD_GRAVITY
     mbs.AddLoad(LoadForceVector(markerNumber=marker, loadVector=[push, 0.0, -(fz - weight)]))
 
 

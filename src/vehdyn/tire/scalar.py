@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from typing import NamedTuple
 
 from .params import TireParameters
-from .tmeasy import _LIFT_OFF
+from .tmeasy import LIFT_OFF
 
 
 @dataclass(frozen=True, slots=True)
@@ -214,8 +214,8 @@ def wheel(law: WheelLaw, centre, axis, vel, omega, probe_xy, road_z, n, mu_of, x
     s_bore = -bore_radius * omega_normal / v_star
     spin_sign = r_dyn * spin / (abs(r_dyn * spin) + law.vN)
     # steady TMeasy forces (tire.tmeasy.steady_forces)
-    loaded = fz > _LIFT_OFF * law.FzN
-    ratio = min(max(fz / law.FzN, _LIFT_OFF), law.fz_max)
+    loaded = fz > LIFT_OFF * law.FzN
+    ratio = min(max(fz / law.FzN, LIFT_OFF), law.fz_max)
     mu_ratio = max(mu / law.mu0, 1e-6)
     px, py = _at_load(law.lon, ratio, mu_ratio), _at_load(law.lat, ratio, mu_ratio)
     fx_s, fy_s, secant, sec_x, sec_y = _combined(sx, sy, px, py, simple, s_bore)

@@ -13,7 +13,7 @@ import numpy as np
 
 from .dynamics import TreadParameters
 from .params import TireParameters
-from .tmeasy import Characteristic, TMeasyParameters
+from .tmeasy import DirectionCurve, TMeasyParameters
 
 
 def _stack(values):
@@ -28,7 +28,7 @@ def _stack_dataclass(items):
     out = {}
     for f in fields(cls):
         vals = [getattr(i, f.name) for i in items]
-        out[f.name] = _stack_dataclass(vals) if isinstance(vals[0], Characteristic) \
+        out[f.name] = _stack_dataclass(vals) if isinstance(vals[0], DirectionCurve) \
             else _stack(vals)
     return cls(**out)
 

@@ -6,7 +6,7 @@ G. Rill, Road Vehicle Dynamics: Fundamentals and Modeling, CRC Press 2011, ch. 3
 cited below as [R 3.x]). Cross-checked against the public TMeasy of Project Chrono
 (ChTMeasyTire, 2022 and 2026 versions); the code here is our own.
 
-Characteristic in one direction [R 3.3.4]: initial slope dF0, maximum FM at slip sM, sliding
+The force-slip curve in one direction [R 3.3.4]: initial slope dF0, maximum FM at slip sM, sliding
 force FS from slip sS on,
 
     F(s) = dF0 s / (1 + sigma (sigma + dF0 sM / FM - 2)),  sigma = s / sM,         0 <= s <= sM
@@ -55,11 +55,11 @@ import numpy as np
 Combination = Literal["normalized", "simple"]
 
 #: a load below this fraction of FzN counts as lift-off
-_LIFT_OFF = 1e-9
+LIFT_OFF = 1e-9
 
 
 @dataclass(frozen=True)
-class Characteristic:
+class DirectionCurve:
     """One direction, each value at the nominal load FzN and at 2 FzN.
 
     Attributes:
@@ -96,8 +96,8 @@ class TMeasyParameters:
 
     FzN: float
     mu0: float
-    longitudinal: Characteristic
-    lateral: Characteristic
+    longitudinal: DirectionCurve
+    lateral: DirectionCurve
     nL0: tuple[float, float]
     sy0: tuple[float, float]
     syE: tuple[float, float]
@@ -108,7 +108,7 @@ class TMeasyParameters:
 
 
 class DirectionParameters(NamedTuple):
-    """Characteristic parameters at the actual load and friction [N, -]."""
+    """DirectionCurve parameters at the actual load and friction [N, -]."""
 
     dF0: np.ndarray
     FM: np.ndarray
@@ -130,7 +130,7 @@ def linear(values: tuple[float, float], fz_ratio) -> np.ndarray:
     return x_n + (x_2n - x_n) * (np.asarray(fz_ratio, dtype=float) - 1.0)
 
 
-def at_load(c: Characteristic, fz_ratio, mu_ratio) -> DirectionParameters:
+def at_load(c: DirectionCurve, fz_ratio, mu_ratio) -> DirectionParameters:
     """Parameters at load ratio Fz/FzN and friction ratio mu/mu0 [-]; slips kept positive
     and sS > sM."""
     dF0 = degressive(c.dF0, fz_ratio)
@@ -158,12 +158,6 @@ def characteristic(s, p: DirectionParameters) -> tuple[np.ndarray, np.ndarray]:
     force = np.where(adhesion, secant_1 * s, force_2)
     secant = np.where(adhesion, secant_1, force_2 / np.where(adhesion, 1.0, s))
     return force, secant
-
-
-def signed_characteristic(s, p: DirectionParameters) -> np.ndarray:
-    """F(s) for slips of either sign (odd extension) [N]."""
-    s = np.asarray(s, dtype=float)
-    return np.sign(s) * characteristic(np.abs(s), p)[0]
 
 
 class CombinedResult(NamedTuple):
@@ -331,8 +325,8 @@ def steady_forces(p: TMeasyParameters, fz, sx, sy, mu=None, length=0.0, camber_s
         combination: 'normalized' (Rill) or 'simple'
     """
     fz = np.asarray(fz, dtype=float)
-    loaded = fz > _LIFT_OFF * p.FzN
-    ratio = np.clip(fz / p.FzN, _LIFT_OFF, p.fz_max_ratio)
+    loaded = fz > LIFT_OFF * p.FzN
+    ratio = np.clip(fz / p.FzN, LIFT_OFF, p.fz_max_ratio)
     mu_ratio = np.maximum(1.0 if mu is None else np.asarray(mu, float) / p.mu0, 1e-6)
     px, py = at_load(p.longitudinal, ratio, mu_ratio), at_load(p.lateral, ratio, mu_ratio)
     sb = np.asarray(bore_slip, dtype=float)

@@ -9,19 +9,14 @@ import numpy as np
 import pandas as pd
 
 from ..driver.table import first_time, read_columns
-from ..units import _REGISTRY
+from ..units import unit_factor
 from .case import ColumnMap, DataSpec
 
 
 def si_factor(unit: str) -> float:
     """Factor from `unit` to its SI base unit (deg -> rad, km/h -> m/s) [-]; ValueError for
     an unknown unit."""
-    if not unit:
-        return 1.0
-    try:
-        return float(_REGISTRY.Quantity(1.0, unit).to_base_units().magnitude)
-    except Exception as exc:  # pint raises several unrelated types for bad strings
-        raise ValueError(f"unknown unit {unit!r}") from exc
+    return unit_factor(unit)
 
 
 def measured_time(frame: pd.DataFrame, spec: DataSpec, origin: float | None = None

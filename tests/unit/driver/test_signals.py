@@ -51,7 +51,7 @@ def test_brake_pressure_becomes_a_pedal_through_full_scale(tmp_path):
 @pytest.mark.parametrize("table, match", [
     ({"file": "missing.csv", "column": "a"}, "not found"),
     ({"file": "run.csv", "column": "nope"}, "no column"),
-    ({"file": "run.csv", "column": "swa", "unit": "bar"}, "does not convert"),
+    ({"file": "run.csv", "column": "swa", "unit": "bar"}, "is not a unit of angle"),
 ])
 def test_bad_tables_name_the_key(tmp_path, table, match):
     (tmp_path / "run.csv").write_text("time,swa\n0,1\n1,2\n")
