@@ -96,6 +96,9 @@ class Corner:
         spring_params: the corner's spring (for the preload trim)
         points: the side's hardpoints in the design frame [m]
         bearing: the wheel bearing joint
+        bodies: other bodies of the suspension that move with the corner and are neither
+          its carrier nor its wheel (e.g. the axle beam under steered knuckles; a body two
+          corners share may be listed by both)
     """
 
     name: str
@@ -108,6 +111,7 @@ class Corner:
     spring_params: SpringParameters
     points: dict[str, np.ndarray]
     bearing: int = -1
+    bodies: list[Body] = field(default_factory=list)
 
 
 @dataclass
@@ -148,7 +152,9 @@ class SuspensionTemplate(Protocol):
     parameters: ClassVar[type[SuspensionParameters]]
     """its parameter schema"""
     steerable: ClassVar[bool]
-    """whether it has tie rods for a steering rack (an axle with steered = true)"""
+    """whether it has tie rods for a steering rack (an axle with steered = true); a template
+    whose parameters decide it checks them in its schema, which sees `axle_steered` in the
+    validation context"""
 
     def build(self, axle: AxleContext, params: Any) -> list[Corner]:
         """Add the axle's bodies, joints and force elements; its corners [left, right]."""
@@ -166,6 +172,10 @@ class SuspensionTemplate(Protocol):
     def mount_channels(self, corner: Corner) -> list[MountChannel]:
         """Body-mount force channels of a corner (springs and dampers are added for all)."""
         ...
+
+    # optional: rack_direction(params) -> int, +1 when the rack moving left (+y) steers the
+    # axle's wheels left, else -1 (without it: from the tie_rod_outer and lower_ball_joint
+    # points, or +1)
 
 
 class IndependentSuspension:

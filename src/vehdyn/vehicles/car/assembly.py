@@ -71,10 +71,11 @@ class Car:
 
     @property
     def bodies(self) -> list[Body]:
-        """All rigid bodies: chassis, carriers (each once), wheels, rack."""
+        """All rigid bodies: chassis, carriers and other suspension bodies (each once), wheels,
+        rack."""
         out = [self.chassis]
         for c in self.corners.values():
-            out += [b for b in (c.carrier, c.wheel) if b not in out]
+            out += [b for b in (c.carrier, *c.bodies, c.wheel) if b not in out]
         return out + [self.steering.rack]
 
     @property
@@ -90,9 +91,13 @@ class Car:
 
 
 def tie_rod_direction(params: CarParameters) -> int:
-    """Rack travel sign for a left steer: -1 when the steering arm of the first steered axle
-    points rearwards (its tie-rod joint behind the wheel centre)."""
+    """Rack travel sign for a left steer: the template's rack_direction when it has one, else
+    -1 when the steering arm of the first steered axle points rearwards (its tie-rod joint
+    behind the wheel centre)."""
     axle = next(a for a in params.axles if a.steered)
+    template = registry.get("templates", axle.suspension.template)
+    if hasattr(template, "rack_direction"):
+        return template.rack_direction(axle.suspension)
     points = axle.suspension.hardpoints()
     outer = points.get("tie_rod_outer", points["wheel_centre"])
     reference = points.get("lower_ball_joint", points["wheel_centre"])

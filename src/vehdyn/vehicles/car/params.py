@@ -59,7 +59,9 @@ def _suspension(value: Any, handler, info: ValidationInfo) -> SuspensionParamete
         template = registry.get("templates", value["template"])
     except InputError as exc:
         raise PydanticCustomError("template", exc.message) from None
-    return template.parameters.model_validate(value, context=info.context)
+    # the template's schema may check its parameters against the axle being steered
+    context = {**(info.context or {}), "axle_steered": info.data.get("steered") is True}
+    return template.parameters.model_validate(value, context=context)
 
 
 class AxleParameters(Strict):
