@@ -174,7 +174,7 @@ class SolidAxle:
         damper = add_damper(mbs, beam, chassis, p["damper_lower"], p["damper_upper"],
                             params.damper, f"damper_{name}", axle.keep_alive)
         return Corner(name, side, carrier, wheel, mounts, spring, damper, params.spring, p,
-                      bearing, bodies=[beam])
+                      bearing, bodies=[] if carrier is beam else [beam])
 
     def _steering_links(self, axle: AxleContext, knuckles: KnuckleParameters,
                         corners: list[Corner]) -> None:

@@ -75,7 +75,9 @@ class Car:
         rack."""
         out = [self.chassis]
         for c in self.corners.values():
-            out += [b for b in (c.carrier, *c.bodies, c.wheel) if b not in out]
+            for body in (c.carrier, *c.bodies, c.wheel):
+                if body not in out:
+                    out.append(body)
         return out + [self.steering.rack]
 
     @property
