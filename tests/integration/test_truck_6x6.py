@@ -11,6 +11,7 @@ from vehdyn.errors import InputError
 from vehdyn.scenario import load_model
 from vehdyn.simulation import open_model_at_rest, open_scenario
 from vehdyn.tire.params import load_tire
+from vehdyn.vehicles.car.plots import car_figure
 
 AXLES = ("front", "middle", "rear")
 
@@ -199,3 +200,7 @@ def test_bump_lifts_the_left_wheels_front_to_rear_and_the_loads_return_to_static
         assert ds[f"wheel_{c}.fz"].values[end].mean() == pytest.approx(fz, rel=0.02)
     total = sum(ds[f"wheel_{c}.fz"].values for c in static)
     assert total[end].mean() == pytest.approx(sum(static.values()), rel=2e-3)
+    # the figure's steering-rod panel shows the axle's cross tie rod
+    rods = car_figure(res).axes[6]
+    assert [line.get_label() for line in rods.lines] == ["tie rod F"]
+    assert np.ptp(rods.lines[0].get_ydata()) > 0.1  # kN: the bump steers it

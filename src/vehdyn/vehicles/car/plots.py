@@ -34,7 +34,9 @@ def car_figure(result):
     t = ds["time"].values
     corners = corners_of(ds)
     steered = [c for c in ds.attrs.get("steered_corners", " ".join(corners[:2])).split()]
-    tie_rods = [c for c in corners if f"tie_rod_{c}.force" in ds]
+    # a tie rod per corner (tie_rod_FL) or per axle (a solid axle's cross tie rod, tie_rod_F)
+    tie_rods = [k[len("tie_rod_"):-len(".force")] for k in ds.data_vars
+                if k.startswith("tie_rod_") and k.endswith(".force")]
     fig = new_figure(13, 14)
     ax = fig.subplots(4, 2)
     ax[0, 0].plot(t, ds["chassis.speed"] * 3.6, label="speed over ground [km/h]")
