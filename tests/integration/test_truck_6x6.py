@@ -2,6 +2,8 @@
 indeterminate three-axle vehicle (hand calculations in the tests), a step steer and a
 one-sided bump."""
 
+import warnings
+
 import numpy as np
 import pytest
 from exudyn.itemInterface import LoadForceVector, MarkerBodyPosition
@@ -50,6 +52,10 @@ def _rigid_body_on_springs(x, rates, force, force_x, offsets=0.0):
 
 def test_dof_counts_and_dae_residuals():
     sim = open_model_at_rest("truck_6x6")  # the DAE leaves static mode: a system of its own
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        sim.build()
+    assert not [w for w in caught if issubclass(w.category, DeprecationWarning)]
     s = sim.dae().summary()
     # body 6; each beam heave and roll (6 - 4 links) = 3 x 2; the knuckles 2 kingpins - tie rod
     # - drag link = 0 beyond the rack 1; six wheel spins (the steering wheel is held by the
