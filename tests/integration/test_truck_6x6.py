@@ -171,6 +171,13 @@ def test_step_steer_turns_left_with_steady_lateral_acceleration_r_v():
     for label in ("F", "2", "3"):
         assert (ds[f"wheel_{label}R.fz"].values[steady].mean()
                 > ds[f"wheel_{label}L.fz"].values[steady].mean())
+    # the rear A-links hold the beams against their tyres' pull to the left (inside): the link
+    # to the right body pivot in tension, the left one in compression, fore and aft cancelling
+    for label in ("2", "3"):
+        right = ds[f"upper_link_{label}R.force"].values[steady].mean()
+        left = ds[f"upper_link_{label}L.force"].values[steady].mean()
+        assert right > 1e3 and left < -1e3
+        assert -left == pytest.approx(right, rel=0.1)
 
 
 @pytest.mark.slow

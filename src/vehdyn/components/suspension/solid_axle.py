@@ -44,6 +44,9 @@ from .template import (
 )
 
 OV = exu.OutputVariableType
+TENSION = 1.0
+"""sign of a distance constraint's Force output in tension during a dynamic run (Exudyn's
+multipliers: after a static solve the sign is the opposite)"""
 
 
 class KnuckleParameters(Strict):
@@ -150,22 +153,13 @@ class SolidAxle:
                 p: dict[str, np.ndarray]) -> Corner:
         name = axle.corner_name(side)
         mbs, chassis = axle.mbs, axle.chassis
+        mounts = {link: add_distance(mbs, chassis, beam, p[f"{link}_chassis"], p[f"{link}_axle"],
+                                     name=f"{link}_{name}")
+                  for link in ("lower_link", "upper_link")}
         carrier = beam
-        mounts = {
-            "lower_link": add_distance(mbs, chassis, beam, p["lower_link_chassis"],
-                                       p["lower_link_axle"], name=f"lower_link_{name}"),
-            "upper_link": add_distance(mbs, chassis, beam, p["upper_link_chassis"],
-                                       p["upper_link_axle"], name=f"upper_link_{name}"),
-        }
         if params.knuckles is not None:
-            k = params.knuckles.points(side)
-            carrier = add_rigid_body(
-                mbs, f"knuckle_{name}", k["cg"],
-                body_inertia(params.knuckles.mass, params.knuckles.inertia), axle.gravity)
-            mounts["kingpin"] = add_revolute(mbs, beam, carrier, k["kingpin_lower"],
-                                             k["kingpin_upper"] - k["kingpin_lower"],
-                                             name=f"kingpin_{name}")
-            p = {**p, **{f"knuckle_{n}": v for n, v in k.items()}}
+            carrier, mounts["kingpin"] = self._knuckle(axle, params.knuckles, beam, side)
+            p = {**p, **{f"knuckle_{n}": v for n, v in params.knuckles.points(side).items()}}
         wheel, bearing = add_wheel(mbs, name, carrier, p["wheel_centre"], axle.wheel,
                                    axle.gravity)
         spring = add_coil_spring(mbs, beam, chassis, p["spring_lower"], p["spring_upper"],
@@ -175,6 +169,17 @@ class SolidAxle:
                             params.damper, f"damper_{name}", axle.keep_alive)
         return Corner(name, side, carrier, wheel, mounts, spring, damper, params.spring, p,
                       bearing, bodies=[] if carrier is beam else [beam])
+
+    def _knuckle(self, axle: AxleContext, knuckles: KnuckleParameters, beam: Body,
+                 side: int) -> tuple[Body, int]:
+        """A knuckle on its kingpin (a revolute joint on the beam): the body and the joint."""
+        k = knuckles.points(side)
+        name = axle.corner_name(side)
+        body = add_rigid_body(axle.mbs, f"knuckle_{name}", k["cg"],
+                              body_inertia(knuckles.mass, knuckles.inertia), axle.gravity)
+        kingpin = add_revolute(axle.mbs, beam, body, k["kingpin_lower"],
+                               k["kingpin_upper"] - k["kingpin_lower"], name=f"kingpin_{name}")
+        return body, kingpin
 
     def _steering_links(self, axle: AxleContext, knuckles: KnuckleParameters,
                         corners: list[Corner]) -> None:
@@ -210,12 +215,12 @@ class SolidAxle:
     def mount_channels(self, corner: Corner) -> list[MountChannel]:
         n, m = corner.name, corner.mounts
         out = [MountChannel(f"{link}_{n}.force", "N", f"{what} link {n}, tension +", m[link],
-                            OV.Force, None, -1.0)
+                            OV.Force, None, TENSION)
                for link, what in (("lower_link", "lower"), ("upper_link", "upper"))]
         axle = n[:-1]
         for link, what in (("tie_rod", "tie rod"), ("drag_link", "drag link")):
             if link in m:
                 out.append(MountChannel(f"{link}_{axle}.force", "N",
                                         f"{what} of axle {axle}, tension +", m[link],
-                                        OV.Force, None, -1.0))
+                                        OV.Force, None, TENSION))
         return out
