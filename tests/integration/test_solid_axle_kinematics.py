@@ -8,6 +8,7 @@ from scipy.optimize import root
 from scipy.spatial.transform import Rotation
 
 from vehdyn.scenario import load_model
+from vehdyn.simulation import open_model_at_rest
 from vehdyn.vehicles.car.kinematics import KinematicsRig
 
 TRAVELS = np.linspace(-0.06, 0.06, 7)
@@ -159,3 +160,28 @@ def test_steering_ratio_and_ackermann_match_the_linkage(params, rig):
     left, right = rig.solve(steering_wheel_angle=big).toe[0, _corners(rig, "F")]
     assert [left, right] == pytest.approx(front_toe(big, direction), abs=2e-4)
     assert left > right > 0.0  # a left turn, the inner (left) wheel steers more
+
+
+def test_knuckles_of_an_axle_not_steered_are_held_by_their_drag_link_on_the_body():
+    """The front axle not steered (its drag link then ends on the body) and the middle axle
+    steered with knuckles of the front's geometry moved to its x: the steering wheel turns
+    the middle wheels only, and the DOF stay 19 (knuckles add none either way)."""
+    front = load_model("truck_6x6").axle("front").suspension.knuckles
+    shift = np.array([-3.8, 0.0, 0.0])
+
+    def point(name):
+        return "[" + ", ".join(f"{v:.6f}" for v in np.add(getattr(front, name), shift)) + "]"
+
+    names = ("kingpin_lower", "kingpin_upper", "tie_rod_arm", "drag_link_arm", "drag_link_inner",
+             "cg")
+    table = ", ".join(f"{n} = {point(n)}" for n in names)
+    inertia = ", ".join(f"{v:.6f}" for v in front.inertia)
+    overrides = ["axles.front.steered=false", "axles.middle.steered=true",
+                 f"axles.middle.suspension.knuckles={{{table}, mass = {front.mass:.6f}, "
+                 f"inertia = [{inertia}]}}"]
+    rig = KinematicsRig(load_model("truck_6x6", overrides))
+    toe = rig.steering_sweep([0.0, np.radians(90.0)]).toe
+    corners = list(rig.car.corners)
+    assert np.abs(toe[:, [corners.index("FL"), corners.index("FR")]]).max() < 1e-9
+    assert toe[1, corners.index("2L")] > np.radians(2.0)  # about 90 deg / 22
+    assert open_model_at_rest("truck_6x6", [f"model.{o}" for o in overrides]).dae().dof == 19
