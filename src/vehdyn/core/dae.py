@@ -138,7 +138,8 @@ def inspect_dae(mbs, rank_tolerance: float = 1e-9) -> DaeReport:
     res_dyn = np.linalg.norm(mass @ h_dot - b.T @ lam - g) / max(np.linalg.norm(g), 1e-300)
     scale = np.linalg.norm(b, 2) * np.linalg.norm(h_dot) + np.linalg.norm(gamma)
     res_con = np.linalg.norm(b @ h_dot - gamma) / scale if scale > 0 else 0.0
-    rank = int(np.linalg.matrix_rank(b, tol=rank_tolerance * max(1.0, np.abs(b).max())))
+    rank = int(np.linalg.matrix_rank(b, tol=rank_tolerance * max(1.0, np.abs(b).max()))) \
+        if b.size else 0  # a vehicle without joints
     return DaeReport(mass, b, lam, g, h_dot, gamma, float(res_dyn), float(res_con), rank,
                      n_first_order)
 
