@@ -22,10 +22,10 @@ from vehdyn.core.assembly import (
     add_rigid_body,
     body_inertia,
 )
-from vehdyn.driver.spec import DriverView
-from vehdyn.vehicle_kind import BuildContext
 from vehdyn.driver.inputs import VehicleState
+from vehdyn.driver.spec import DriverView
 from vehdyn.units import Damping, Force, Length, Mass, PrincipalInertia, Stiffness
+from vehdyn.vehicle_kind import BuildContext
 
 
 class BlockParameters(Strict):
