@@ -58,8 +58,16 @@ def record(path: Path, names: list[str], overrides: list[str]) -> None:
               f"{ds.attrs['wall_time']:.1f} s", flush=True)
 
 
-def _relative(a: np.ndarray, b: np.ndarray) -> float:
-    scale = max(float(np.nanmax(np.abs(a))), 1e-12) if a.size else 1.0
+NOISE_FLOORS = {"m": 1e-6, "rad": 1e-6, "m/s": 1e-6, "rad/s": 1e-5, "m/s^2": 1e-4, "N": 1e-2,
+                "N*m": 1e-2, "1": 1e-6}
+"""magnitudes below which a channel is numerical noise (a symmetric car's lateral drift of
+1e-9 m under straight braking): differences are taken relative to at least this [SI]"""
+
+
+def _relative(a: np.ndarray, b: np.ndarray, unit: str = "") -> float:
+    floor = NOISE_FLOORS.get(unit, 1e-12)
+    scale = max(float(np.nanmax(np.abs(a))), floor) if a.size and np.isfinite(a).any() \
+        else floor
     if a.shape != b.shape:
         return math.inf
     both_nan = np.isnan(a) & np.isnan(b)
@@ -74,7 +82,11 @@ def compare(path: Path, names: list[str], tolerance: float, overrides: list[str]
           f"{head.attrs.get('overrides') or 'none'}")
     failures = 0
     for name in names:
-        ref = xr.open_dataset(path, engine="h5netcdf", group=name)
+        try:
+            ref = xr.open_dataset(path, engine="h5netcdf", group=name)
+        except OSError:
+            print(f"{name}: not in the reference")
+            continue
         new = _run(name, overrides)
         rows = []
         for key, value in ref.attrs.items():
@@ -84,7 +96,8 @@ def compare(path: Path, names: list[str], tolerance: float, overrides: list[str]
                 rel = 0.0 if both_nan else abs(got - value) / max(abs(value), 1e-12)
                 rows.append((key, rel))
         for var in ref.data_vars:
-            rows.append((var, _relative(ref[var].values, new[var].values)
+            rows.append((var, _relative(ref[var].values, new[var].values,
+                                        ref[var].attrs.get("units", ""))
                          if var in new else math.inf))
         missing_new = sorted(set(new.data_vars) - set(ref.data_vars))
         bad = [(k, r) for k, r in rows if not r <= tolerance]
