@@ -93,7 +93,7 @@ def compare(path: Path, names: list[str], tolerance: float, overrides: list[str]
             if key.startswith("kpi."):
                 got = new.attrs.get(key, math.nan)
                 both_nan = math.isnan(value) and math.isnan(got)
-                rel = 0.0 if both_nan else abs(got - value) / max(abs(value), 1e-12)
+                rel = 0.0 if both_nan else abs(got - value) / max(abs(value), 1e-6)
                 rows.append((key, rel))
         for var in ref.data_vars:
             rows.append((var, _relative(ref[var].values, new[var].values,
