@@ -156,7 +156,7 @@ print(f"PSD maximum at {freq[np.argmax(psd)]:.2f} Hz, "
 
 # %%
 step_scenario, step_model = vehdyn.load_scenario(
-    SCENARIO, ["ground.right.shape=step", "solver.end_time=12"])
+    SCENARIO, ["road.obstacles.0.shape=step", "solver.end_time=12"])
 step_result = vehdyn.Simulation(step_scenario, step_model).run()
 
 compare = pd.DataFrame({"trapezoid": result.kpis, "step": step_result.kpis})

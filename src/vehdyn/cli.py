@@ -14,7 +14,7 @@ from typing import Annotated
 import typer
 
 from . import __version__, resources
-from .config import read_toml
+from .config import COMMAND_LINE, read_toml
 from .console import (
     EXIT_FAILED,
     OneLineErrors,
@@ -28,7 +28,7 @@ from .console import (
     writable_folder,
     writable_output,
 )
-from .errors import InputError, SimulationError
+from .errors import InputError, SimulationError, did_you_mean
 from .paths import is_file
 
 
@@ -169,7 +169,14 @@ def _simulation_for(name: str, overrides: list[str]):
     from .simulation import open_model_at_rest, open_scenario
 
     if name in resources.builtin("models") or _is_model_file(name):
+        if any(o.partition("=")[0].strip() == "model" for o in overrides):
+            raise InputError("give the model as the command's argument, not with --set",
+                             source=COMMAND_LINE, key="model")
         return open_model_at_rest(name, overrides)
+    if name not in resources.builtin("scenarios") and not is_file(name):
+        known = [*resources.builtin("scenarios"), *resources.builtin("models")]
+        hint = did_you_mean(Path(name).stem, known) or " (vehdyn list shows them)"
+        raise InputError(f"no such file, built-in model or scenario{hint}", source=name)
     return open_scenario(name, overrides)
 
 

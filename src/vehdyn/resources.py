@@ -43,8 +43,8 @@ def _resolve(kind: str, name_or_path: str | Path, base: Path | None = None) -> P
             raise InputError("is a folder, expected a TOML file", source=str(candidate))
     what = kind.rstrip("s").replace("models/tire", "tyre")
     hint = did_you_mean(path.stem if path.suffix == ".toml" else text, list(known))
-    listing = "" if hint else f" (built-in: {', '.join(known) or 'none'})"
-    raise InputError(f"no such file or built-in {what}{hint}{listing}", source=text)
+    raise InputError(f"no such file or built-in {what}{hint or ' (vehdyn list shows them)'}",
+                     source=text)
 
 
 def resolve_model(name_or_path: str | Path, base: Path | None = None) -> Path:

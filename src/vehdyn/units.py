@@ -75,7 +75,10 @@ def to_si(value: object, kind: str) -> float:
     want = SI_UNITS[kind] or "dimensionless"
     if isinstance(q, int | float):
         return _finite(q)
-    if q.dimensionality != _dimensionality(kind):
+    if q.dimensionality != _dimensionality(kind) or _angle_power(q) not in (
+            0, ANGLE_POWERS.get(kind, 0)):
+        if kind == "dimensionless":
+            raise ValueError(f"{quote(value)} is not a plain number (expected no unit)")
         raise ValueError(f"{quote(value)} is not {_with_article(kind.replace('_', ' '))} "
                          f"(expected e.g. '{want}')")
     try:
@@ -198,6 +201,22 @@ def quote(value: object, limit: int = 40) -> str:
     """repr of an input for an error message, shortened to about `limit` characters."""
     text = repr(value)
     return text if len(text) <= limit else f"{text[:limit - 12]}...({len(text)} chars)"
+
+
+ANGLE_POWERS = {"angle": 1, "angular_speed": 1, "torsional_stiffness": -1,
+                "torsional_damping": -1}
+"""the power of the angle in each kind's unit: pint takes angles as dimensionless, so '60 deg
+deg' would pass for an angle and '5 deg' for a ratio; a unit may also leave the angle out
+('17 kN*m' for '17 kN*m/rad')"""
+
+
+def _angle_power(q) -> int:
+    """The power of angle units (rad, deg, rev, ...) in a quantity's unit."""
+    power = 0
+    for name, exponent in q.unit_items():
+        _, root = _REGISTRY.get_root_units(name)
+        power += exponent * dict(_REGISTRY.Quantity(1.0, root).unit_items()).get("radian", 0)
+    return power
 
 
 def _with_article(noun: str) -> str:

@@ -36,6 +36,8 @@ if TYPE_CHECKING:
     from .road.layout import LaidOutRoad
     from .scenario import Scenario
 
+MainSystem = Any
+"""an Exudyn MainSystem (exudyn ships no type information)"""
 Channels = dict[str, tuple[np.ndarray, str, str]]
 """channel name -> (values over time, unit, description)"""
 
@@ -59,7 +61,7 @@ class BuildContext:
     @property
     def step(self) -> float:
         """The time step [s]."""
-        return self.scenario.solver.step
+        return float(self.scenario.solver.step)
 
 
 class Vehicle(Protocol):
@@ -69,20 +71,20 @@ class Vehicle(Protocol):
     record_shapes: dict[str, tuple[int, ...]]
     """the named signals `record` returns, with the shape of one sample"""
 
-    def bind(self, mbs) -> None:
+    def bind(self, mbs: MainSystem) -> None:
         """After Assemble: read coordinate indices."""
         ...
 
-    def set_static_mode(self, mbs, static: bool) -> None:
+    def set_static_mode(self, mbs: MainSystem, static: bool) -> None:
         """Restraints and locks of the static solve on (True) or off for the run."""
         ...
 
-    def trim(self, mbs) -> bool:
+    def trim(self, mbs: MainSystem) -> bool:
         """After a static solve: adjust what the design state asks for (e.g. spring preloads
         for the design ride height); True when another static solve is needed."""
         ...
 
-    def set_initial_velocities(self, mbs, scenario: Scenario) -> None:
+    def set_initial_velocities(self, mbs: MainSystem, scenario: Scenario) -> None:
         """Initial velocities of the run (initial speed, rolling wheels)."""
         ...
 
@@ -90,7 +92,8 @@ class Vehicle(Protocol):
         """What a driver knows of the vehicle (geometry, inner model)."""
         ...
 
-    def start_in_steady_drive(self, mbs, driver: DriverRun, scenario: Scenario) -> None:
+    def start_in_steady_drive(self, mbs: MainSystem, driver: DriverRun,
+                              scenario: Scenario) -> None:
         """Start the driver's speed controller (and drive states) in the steady state that
         holds the initial speed."""
         ...
@@ -99,29 +102,30 @@ class Vehicle(Protocol):
         """The driver's view of the vehicle at (q, v) and time t [s]."""
         ...
 
-    def apply(self, mbs, t: float, q: np.ndarray, v: np.ndarray,
+    def apply(self, mbs: MainSystem, t: float, q: np.ndarray, v: np.ndarray,
               inputs: DriverInputs) -> None:
         """Write the loads of all force elements for the step that ends at t [s]."""
         ...
 
-    def record(self, mbs) -> dict[str, np.ndarray]:
+    def record(self, mbs: MainSystem) -> dict[str, Any]:
         """The named signals of the step just applied (shapes: record_shapes)."""
         ...
 
-    def channels(self, mbs, recorder: Recorder) -> Channels:
+    def channels(self, mbs: MainSystem, recorder: Recorder) -> Channels:
         """The result channels from the records."""
         ...
 
-    def attributes(self, data: xr.Dataset) -> dict:
+    def attributes(self, data: xr.Dataset) -> dict[str, Any]:
         """Attributes of the result's Dataset that the kind's KPIs and figure use (e.g. the
         cones of a course), from the channels."""
         ...
 
-    def static_wheel_loads(self, mbs) -> np.ndarray:
+    def static_wheel_loads(self, mbs: MainSystem) -> np.ndarray:
         """Ground normal force of each wheel in the current state [N]."""
         ...
 
-    def info(self, mbs, dae: DaeReport, static_wheel_loads: np.ndarray) -> dict:
+    def info(self, mbs: MainSystem, dae: DaeReport,
+             static_wheel_loads: np.ndarray) -> dict[str, Any]:
         """Structure and derived figures for `vehdyn info` (static_wheel_loads: at the static
         equilibrium [N])."""
         ...
@@ -156,4 +160,5 @@ def kind_of(params: Any) -> VehicleKind:
     """The vehicle kind of a model's parameters."""
     from . import registry
 
-    return registry.get("vehicle_kinds", params.kind)
+    kind: VehicleKind = registry.get("vehicle_kinds", params.kind)
+    return kind

@@ -48,7 +48,7 @@ def test_the_sideslip_of_a_spinning_car_keeps_counting(mu_split):
 
 
 def test_uniform_friction_braking_stays_straight_within_1_degree():
-    _, res = run("sedan_mu_split_braking", "solver.end_time=3.6", "road.kind=flat")
+    _, res = run("sedan_mu_split_braking", "solver.end_time=3.6", "road.friction=[]")
     assert abs(res.kpis.braking_yaw) < math.radians(1.0)
     assert res.kpis.stopped == 1.0 and res.kpis.stopping_distance > 15.0
     # a car standing still has no sideslip angle
@@ -58,7 +58,7 @@ def test_uniform_friction_braking_stays_straight_within_1_degree():
 
 
 def test_braking_on_uniform_friction_runs_to_standstill_as_the_kinematics_say():
-    sim = open_scenario("sedan_mu_split_braking", ["road.kind=flat"])
+    sim = open_scenario("sedan_mu_split_braking", ["road.friction=[]"])
     fractions = []
     sim.progress = fractions.append
     res = sim.run()

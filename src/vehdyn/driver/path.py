@@ -117,7 +117,7 @@ class PathSpec(Strict):
     radius: Length = 100.0
     """of a circle, positive to the left [m]"""
     laps: Annotated[Real, Field(gt=0.0)] = 3.0
-    course_start: Annotated[Length, Field(ge=0.0)] = 40.0
+    course_start: Annotated[Length, Field(ge=0.0, le=1000.0)] = 40.0
     """distance from the start to the entry gate of an ISO course [m]"""
     vehicle_width: Annotated[Length, Field(gt=0.0)] | None = None
     """width the ISO course is sized by; None = the car's overall width [m]"""

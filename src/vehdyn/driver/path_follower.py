@@ -53,7 +53,7 @@ class PathFollowing(Strict):
     1 + (v / v_ch)^2 [m/s]"""
     steering_ratio: Annotated[Real, Field(gt=0.0)] = 16.0
     """the driver's idea of the steering-wheel per road-wheel angle [-]"""
-    reaction_delay: Annotated[Time, Field(ge=0.0)] = 0.1
+    reaction_delay: Annotated[Time, Field(ge=0.0, le=2.0)] = 0.1
     """from seeing the state to the steering wheel moving [s]"""
     max_steering_rate: Annotated[AngularSpeed, Field(gt=0.0)] = 15.0
     """steering-wheel rate limit [rad/s] (15 rad/s = 860 deg/s, a fast human)"""

@@ -15,6 +15,9 @@ from .. import registry
 from ..config import read_toml
 from ..errors import InputError
 
+MainSystem = Any
+"""an Exudyn MainSystem (exudyn ships no type information)"""
+
 
 class TireElement(Protocol):
     """All tyres of a vehicle on their Exudyn wheel bodies (one call per step)."""
@@ -22,15 +25,16 @@ class TireElement(Protocol):
     outputs: Any
     """the last evaluation by field: fx, fy, fz, mz, sx, sy (n,) arrays [N, N*m, -]"""
 
-    def bind(self, mbs) -> None:
+    def bind(self, mbs: MainSystem) -> None:
         """After Assemble: read coordinate indices, switch the elements on."""
         ...
 
-    def set_static(self, mbs) -> None:
+    def set_static(self, mbs: MainSystem) -> None:
         """Vertical springs only, for a static solve."""
         ...
 
-    def apply(self, mbs, q, v, states, wheel_torque=None, kinematics=None) -> None:
+    def apply(self, mbs: MainSystem, q: Any, v: Any, states: Any, wheel_torque: Any = None,
+              kinematics: Any = None) -> None:
         """Evaluate at the state (q, v, own states) and write the loads for the step."""
         ...
 
@@ -46,7 +50,8 @@ class TireModel(Protocol):
         """The validated parameters of a tyre file (read once per file)."""
         ...
 
-    def element(self, mbs, ground: int, wheels, spin_axis, tires: list, road) -> TireElement:
+    def element(self, mbs: MainSystem, ground: int, wheels: list[Any], spin_axis: Any,
+                tires: list[Any], road: Any) -> TireElement:
         """The force element of all tyres (before Assemble)."""
         ...
 
@@ -74,30 +79,31 @@ class TMeasy:
     tag = "tmeasy"
     states_per_tire = 2
 
-    def load(self, path: Path):
+    def load(self, path: Path) -> Any:
         from .params import load_tire
 
         return load_tire(path)
 
-    def element(self, mbs, ground: int, wheels, spin_axis, tires: list, road):
+    def element(self, mbs: MainSystem, ground: int, wheels: list[Any], spin_axis: Any,
+                tires: list[Any], road: Any) -> TireElement:
         from .exudyn_tires import TireSet
 
         return TireSet(mbs, ground, wheels, spin_axis, tires, road)
 
-    def cornering_stiffness(self, tire, fz: float) -> float:
+    def cornering_stiffness(self, tire: Any, fz: float) -> float:
         from .tmeasy import degressive
 
         law = tire.law()
         return float(degressive(law.lateral.dF0, fz / law.FzN))
 
-    def unloaded_radius(self, tire) -> float:
-        return tire.unloaded_radius
+    def unloaded_radius(self, tire: Any) -> float:
+        return float(tire.unloaded_radius)
 
-    def vertical_stiffness(self, tire) -> float:
-        return tire.vertical_stiffness
+    def vertical_stiffness(self, tire: Any) -> float:
+        return float(tire.vertical_stiffness)
 
-    def rolling_resistance(self, tire) -> float:
-        return tire.rolling_resistance
+    def rolling_resistance(self, tire: Any) -> float:
+        return float(tire.rolling_resistance)
 
 
 def tire_model_of(path: Path, source: str | None = None) -> TireModel:
@@ -105,13 +111,15 @@ def tire_model_of(path: Path, source: str | None = None) -> TireModel:
     tag = read_toml(path).get("model", "tmeasy")
     if not isinstance(tag, str):
         raise InputError("expected the name of a tyre model", source=str(path), key="model")
-    return registry.get("tires", tag, source=source or str(path), key="model")
+    model: TireModel = registry.get("tires", tag, source=source or str(path), key="model")
+    return model
 
 
-def load_tires(paths: list[str]) -> tuple[TireModel, list]:
+def load_tires(paths: list[str]) -> tuple[TireModel, list[Any]]:
     """The tyre model and parameters of each wheel's tyre file; one model for a vehicle."""
     models = [tire_model_of(Path(p)) for p in paths]
     if len({m.tag for m in models}) > 1:
-        raise InputError(f"the wheels' tyres use different models {sorted({m.tag for m in models})}"
-                         "; one vehicle takes one tyre model", source=paths[0], key="model")
+        tags = sorted({m.tag for m in models})
+        raise InputError(f"the wheels' tyres use different models {tags}; one vehicle takes "
+                         "one tyre model", source=paths[0], key="model")
     return models[0], [models[0].load(Path(p)) for p in paths]

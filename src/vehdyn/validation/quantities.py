@@ -90,7 +90,7 @@ def _tank() -> dict[str, tuple[Callable[[TankQuantities], float], str]]:
         "pt91.bounce_hz_hand": (lambda q: q.hand.bounce_hz, "Hz"),
         "pt91.pitch_hz_hand": (lambda q: q.hand.pitch_hz, "Hz"),
         "pt91.roll_hz_hand": (lambda q: q.hand.roll_hz, "Hz"),
-        "pt91.obstacle.height": (lambda q: float(q.obstacle[0].scenario.ground.right.height),
+        "pt91.obstacle.height": (lambda q: float(q.obstacle[0].scenario.road.obstacles[0].height),
                                  "m"),
         "pt91.obstacle.min_right_wheel_rise": (lambda q: q.wheel_rise("R", min), "m"),
         "pt91.obstacle.max_left_wheel_rise": (lambda q: q.wheel_rise("L", max), "m"),

@@ -51,7 +51,7 @@ class SuspensionParameters(Strict):
         return out
 
 
-def mirror(point) -> list[float]:
+def mirror(point: list[float] | np.ndarray) -> list[float]:
     """Right-side point of a left-side point [m]."""
     return [float(point[0]), -float(point[1]), float(point[2])]
 
@@ -133,7 +133,7 @@ class AxleContext:
     preloads: dict[str, float]
     rack: Body | None = None
     steer_direction: int = 1
-    keep_alive: list = field(default_factory=list)
+    keep_alive: list[Any] = field(default_factory=list)
 
     def corner_name(self, side: int) -> str:
         """'FL' for side +1 of axle 'F', 'FR' for side -1."""

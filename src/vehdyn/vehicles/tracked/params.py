@@ -50,10 +50,11 @@ class HullParameters(Strict):
 class RoadWheelParameters(Strict):
     """Road wheels (dual wheels) and their contact with the ground through the track."""
 
-    x_positions: Annotated[list[Length], Field(min_length=1)]
+    x_positions: Annotated[list[Length], Field(min_length=2)]
     """wheel-centre x in the vehicle frame, front (station 1) to rear [m]"""
-    track_gauge: Annotated[Length, Positive]
-    """lateral distance between the left and right wheel centre planes [m]"""
+    track_gauge: Annotated[Length, Field(ge=0.1)]
+    """lateral distance between the left and right wheel centre planes [m] (at least 0.1 m:
+    the stations must span the CG to hold the hull up)"""
     radius: Annotated[Length, Positive]
     """road-wheel outer radius [m]"""
     track_thickness: Annotated[Length, NonNegative]
@@ -63,6 +64,13 @@ class RoadWheelParameters(Strict):
     diametral_inertia: Annotated[Inertia, Positive]
     """moment of inertia about a diameter [kg*m^2]; the spin inertia is not needed: the wheel
     turns freely on its bearing, so its spin does not couple to the arm rotation"""
+
+    @model_validator(mode="after")
+    def _front_to_rear(self):
+        xs = self.x_positions
+        if any(b >= a for a, b in zip(xs, xs[1:], strict=False)):
+            raise ValueError("x_positions: list the stations front to rear (x decreasing)")
+        return self
 
 
 class ArmParameters(Strict):
