@@ -549,7 +549,7 @@ def file_case(rng: random.Random, shipped: Shipped, case_id: str) -> Case:
         if content is None:
             case.folders = [name]
         else:
-            _put(case, name, content)
+            put(case, name, content)
     else:
         data = tomllib.loads(text)
         new, case.mutation, case.detail, case.expect = _leaf_mutations(rng, data, shipped.kind)
@@ -570,7 +570,8 @@ def _keys_in(detail: str) -> list[str]:
     return words + ([new.group(1)] if new else [])
 
 
-def _put(case: Case, name: str, content: bytes) -> None:
+def put(case: Case, name: str, content: bytes) -> None:
+    """Store file content in the case: as text, or base64 when it is not clean UTF-8."""
     try:
         case.files[name] = content.decode("utf-8")
     except UnicodeDecodeError:

@@ -341,6 +341,12 @@ class Pool:
                                              "elapsed": time.monotonic() - slot["since"]})
                     self._replace(i)
 
+    def run_one(self, case: Case) -> dict:
+        """What one case showed the user."""
+        out = []
+        self.run([case], lambda _, raw: out.append(raw))
+        return out[0]
+
     def _collect(self, i: int, slot: dict, on_result) -> None:
         try:
             raw = slot["conn"].recv()
