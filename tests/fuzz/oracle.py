@@ -304,6 +304,11 @@ def _worker(conn, scratch: str) -> None:
         conn.send(raw)
 
 
+def _deadline(case: Case) -> float:
+    """Seconds the parent waits: a child process gets time to be ended by its worker first."""
+    return case.timeout + (10.0 if case.subprocess else 1.0)
+
+
 class Pool:
     """Worker processes that run cases; a case over its timeout ends its worker (a hang)."""
 
@@ -335,7 +340,7 @@ class Pool:
                     continue
                 if slot["conn"] in ready:
                     self._collect(i, slot, on_result)
-                elif time.monotonic() - slot["since"] > slot["case"].timeout + 10.0:
+                elif time.monotonic() - slot["since"] > _deadline(slot["case"]):
                     on_result(slot["case"], {"exit_code": None, "stdout": "", "stderr": "",
                                              "exception": None, "timed_out": True,
                                              "elapsed": time.monotonic() - slot["since"]})
@@ -371,7 +376,7 @@ class Pool:
                 slot["conn"].send(None)
             except (BrokenPipeError, OSError):
                 pass
-            slot["proc"].join(5)
+            slot["proc"].join(2)
             if slot["proc"].is_alive():
                 slot["proc"].kill()
         shutil.rmtree(self.scratch, ignore_errors=True)

@@ -247,5 +247,5 @@ SAMPLE: list[tuple[Case, str | None]] = [
     (edited(STEP, "solver.output_period", "50 s"), "output-period"),
     (edited(STEP, "solver.static_equilibrium", "yes"), "bool-coercion"),
     (set_item("info", "sedan", "--json", "--set", "model.front.top_mount.1=0 m",
-              expect="any", timeout=10.0), "hang-static"),
+              expect="any", timeout=6.0), "hang-static"),
 ]
