@@ -34,7 +34,7 @@ def signature(case: Case, outcome: str, why: str, raw: dict) -> str:
     if outcome == "SUSPICIOUS-ACCEPT":
         return f"SUSPICIOUS-ACCEPT {case.mutation.split(' ')[0]} [{_target(case)}]"
     if outcome == "HANG":
-        return f"HANG {case.argv[0]} {case.mutation}"
+        return f"HANG {case.argv[:1]} {case.mutation}"
     pattern = re.sub(r"'[^']*'|\"[^\"]*\"", "'…'", why)
     pattern = re.sub(r"/tmp/\S+|\d+(\.\d+)?", "#", pattern)
     return f"{outcome} {pattern[:90]}"
@@ -140,7 +140,7 @@ def replay(path: Path, case_id: str | None) -> int:
     folder = Path(f"/tmp/vehdyn-fuzz/replay-{case.id.replace(':', '-')}")
     materialize(case, folder)
     print(f"files in {folder}\ncd {folder} && vehdyn {' '.join(argv_in(case, folder))}")
-    case.subprocess = case.argv[0] != "@load_case"
+    case.subprocess = case.argv[:1] != ["@load_case"]
     raw = execute(case, folder)
     print(json.dumps({k: raw[k] for k in ("exit_code", "stdout", "stderr")}, indent=1)[:4000])
     print("outcome:", *classify(case, raw))

@@ -412,7 +412,8 @@ def _leaf_mutations(rng: random.Random, data: dict, kind: str):
     if numeric and choice == "wrong_unit":
         mag, _ = split_quantity(old)
         new = f"{number_text(mag)} {wrong_unit(rng, old)}"
-        return with_value(data, path, new), "wrong_unit", f"{where}: {old!r} -> {new!r}", "reject"
+        expect = "any" if last_name(path) in ANY_TYPE else "reject"
+        return with_value(data, path, new), "wrong_unit", f"{where}: {old!r} -> {new!r}", expect
     if numeric and choice == "decimal_comma":
         new, label = rng.choice(decimal_comma(old))
         return with_value(data, path, new), label, f"{where}: {old!r} -> {new!r}", "reject"

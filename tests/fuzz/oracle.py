@@ -76,7 +76,7 @@ def execute(case: Case, folder: Path) -> dict:
     start = time.perf_counter()
     if case.subprocess:
         raw = _run_child(argv, folder, case.timeout)
-    elif argv[0] == "@load_case":
+    elif argv[:1] == ["@load_case"]:
         raw = _run_loader(argv[1])
     else:
         raw = _run_inline(argv, folder)
@@ -210,7 +210,7 @@ def classify(case: Case, raw: dict) -> tuple[str, str]:
         return "OK-help", ""
     if "Usage:" in raw["stderr"]:
         return "USAGE-ERROR", " / ".join(ln.strip("│╭╰─ ") for ln in lines)[:300]
-    if code == 1 and case.argv[0] == "validate":
+    if code == 1 and case.argv[:1] == ["validate"]:
         return ("FALSE-REJECT", raw["stdout"][-300:]) if case.expect == "accept" else (
             "OK-case-failed", raw["stdout"].strip()[-200:])
     if code == 1:
