@@ -74,7 +74,7 @@ def execute(case: Case, folder: Path) -> dict:
     materialize(case, folder)
     argv = argv_in(case, folder)
     start = time.perf_counter()
-    if case.subprocess:
+    if case.subprocess and not any("\x00" in a for a in argv):  # no NUL in a real argv
         raw = _run_child(argv, folder, case.timeout)
     elif argv[:1] == ["@load_case"]:
         raw = _run_loader(argv[1])
