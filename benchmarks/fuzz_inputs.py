@@ -60,9 +60,13 @@ def main() -> int:
     ap.add_argument("--out", type=Path, default=Path("/tmp/vehdyn-fuzz/failures.json"))
     ap.add_argument("--replay", type=Path, help="a failures JSON file: rerun one case")
     ap.add_argument("--id", help="with --replay: the case id, e.g. 1:17")
+    ap.add_argument("--summarize", type=Path,
+                    help="a failures JSON file: judge its cases again, list distinct failures")
     args = ap.parse_args()
     if args.replay:
         return replay(args.replay, args.id)
+    if args.summarize:
+        return summarize(args.summarize)
     return fuzz(args)
 
 
@@ -128,6 +132,28 @@ def print_table(counts, by_family, groups, failures, wall: float) -> None:
         c = detail[smallest]["case"]
         print(f"- {sig}: {len(ids)}, e.g. {smallest}: {c['detail'][:160]!r}\n"
               f"    vehdyn {' '.join(a[:80] for a in c['argv'])}")
+
+
+def summarize(path: Path) -> int:
+    """The distinct failures of a saved run, judged by the current oracle (harness fixes
+    apply; cases that passed then are not in the file)."""
+    groups, failures, counts = defaultdict(list), [], Counter()
+    for f in json.loads(path.read_text()):
+        case = Case.from_json(f["case"])
+        if f["raw"].get("harness"):
+            counts["HARNESS-ERROR"] += 1
+            continue
+        outcome, why = classify(case, f["raw"])
+        counts[outcome] += 1
+        if outcome not in OK:
+            sig = signature(case, outcome, why, f["raw"])
+            groups[sig].append(case.id)
+            failures.append({**f, "outcome": outcome, "why": why, "signature": sig})
+    by_family = defaultdict(Counter)
+    for f in failures:
+        by_family[f["case"]["family"]][f["outcome"]] += 1
+    print_table(counts, by_family, groups, failures, 1.0)
+    return 0
 
 
 def replay(path: Path, case_id: str | None) -> int:
