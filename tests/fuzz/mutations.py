@@ -556,6 +556,8 @@ def file_case(rng: random.Random, shipped: Shipped, case_id: str) -> Case:
         new, case.mutation, case.detail, case.expect = _leaf_mutations(rng, data, shipped.kind)
         case.files[name] = toml_text.dumps(new)
         case.key_names = _keys_in(case.detail)
+        if ANY_TYPE & set(case.key_names):  # a name or a number: a bad one fails at run time
+            case.expect = "any"
     case.detail = f"{shipped.label}: {case.detail}"
     return case
 
