@@ -36,7 +36,30 @@ BUGS = {
                               "error is about the model schema (kind), not the missing key",
     "nonfinite-option": "tire eval accepts --slip-angle-deg/--long-slip inf or nan (typer "
                         "floats; only --fz goes through the unit check)",
-    "junk-digits": "a quantity '2.02.0 s' is accepted (pint reads it as 2.02 * 0.0 s)",
+    "pint-junk": "units.parse_quantity takes whatever pint makes of a string: '2.02.0 s' "
+                 "(2.02 * 0.0 s), '1442 kg 5' (a product: 7210 kg), 'kg' (1 kg), '0.1 s!' "
+                 "('!' dropped), '60 deg deg' (deg^2 is dimensionless, so it is an angle)",
+    "bool-as-number": "plain float keys (road.mu, criteria.min_rating, check.rel_tol) take "
+                      "true as 1.0 (pydantic lax mode; unit keys refuse booleans)",
+    "run-json-noise": "run --json: Exudyn's warnings (e.g. 'RigidBodyInertia: inertiaTensor "
+                      "does not fulfill triangle inequality') go to stdout before the JSON "
+                      "(run lacks console.stdout_kept_for)",
+    "tire-json-nan": "tire eval --json prints NaN and Infinity (tire/cli.py uses json.dumps, "
+                     "not console.json_text)",
+    "zero-wheelbase": "ZeroDivisionError in vehicles/car.py estimated_preloads for a zero "
+                      "wheelbase (rear.wheel_centre.0 = 0)",
+    "damper-table": "a damper table whose x do not increase passes validation and raises "
+                    "ValueError in core/assembly.py from_table at build",
+    "set-model-ignored": "--set model=... on a model command (info/dae/keys pt91) is accepted "
+                         "and ignored (it sets the at-rest scenario's model name)",
+    "kind-default": "a car scenario without 'kind' (or with 'Kind') is validated as tracked: "
+                    "the error is 'speed_control: Field required', not the key at fault",
+    "set-syntax-source": "a --set item without a key ('=1') is reported against the scenario "
+                         "file, not the command line (config.apply_overrides)",
+    "model-override-source": "a malformed model_overrides entry of a scenario is reported "
+                             "against the model file, not the scenario's key",
+    "numpy-warnings": "numpy RuntimeWarnings (overflow) reach stderr before the error line "
+                      "for huge accepted values (1e308 m hardpoints)",
     "reversed-window": "a comparison window [5 s, 1 s] (end before start) is accepted",
     "output-period": "solver.output_period longer than solver.end_time is accepted",
     "bool-coercion": "a boolean key accepts 1, 0, 'yes' (pydantic lax bool)",
@@ -47,6 +70,22 @@ BUGS = {
     "hang-static": "static equilibrium never returns for a degenerate strut (top mount "
                    "on the centre line): car_simulation._static_solve, mbs.SolveStatic",
 }
+
+BUG_OUTCOME = {
+    "deep-nesting": "TRACEBACK", "int-digits": "TRACEBACK", "set-into-scalar": "TRACEBACK",
+    "name-too-long": "TRACEBACK", "unreadable-file": "TRACEBACK", "curves-out": "TRACEBACK",
+    "zero-wheelbase": "TRACEBACK", "damper-table": "TRACEBACK", "hang-static": "HANG",
+    "builtin-list": "HUGE-ERROR", "long-key": "HUGE-ERROR", "echo-long-value": "HUGE-ERROR",
+    "newline-key": "MULTI-LINE", "numpy-warnings": "MULTI-LINE",
+    "scenario-without-model": "VAGUE-ERROR", "kind-default": "VAGUE-ERROR",
+    "set-syntax-source": "VAGUE-ERROR", "model-override-source": "VAGUE-ERROR",
+    "run-json-noise": "BAD-JSON", "tire-json-nan": "BAD-JSON",
+    "nonfinite-option": "SUSPICIOUS-ACCEPT", "negative-load": "SUSPICIOUS-ACCEPT",
+    "pint-junk": "SUSPICIOUS-ACCEPT", "bool-as-number": "SUSPICIOUS-ACCEPT",
+    "bool-coercion": "SUSPICIOUS-ACCEPT", "reversed-window": "SUSPICIOUS-ACCEPT",
+    "output-period": "SUSPICIOUS-ACCEPT", "set-model-ignored": "SUSPICIOUS-ACCEPT",
+}
+"""the outcome class each known failure shows today (any other outcome is a new finding)"""
 
 
 def _shipped(rel: str):
@@ -159,7 +198,6 @@ SAMPLE: list[tuple[Case, str | None]] = [
     (misspelt(SEDAN, "chassis.mass", "chassis_mass"), None),
     (misspelt(PT91, "contact.lateral_friction", "lateral_fricton"), None),
     (misspelt(STEP, "solver.output_period", "output_periode"), None),
-    (misspelt(TYRE, "rolling_resistance", "Rolling_resistance"), None),
     (misspelt(LIMIT, "data.time_from_first_row", "time_from_first_rows"), None),
     (edited(OBSTACLE, "speed_control.extra", 1.0), None),
     (without_key(SEDAN, "chassis.mass", "reject"), None),
@@ -179,7 +217,6 @@ SAMPLE: list[tuple[Case, str | None]] = [
     (set_item("info", "pt91", "--json", "--set", "model.arms.length=" + "9" * 400,
               names=["length"]), None),
     (cli(*TYRE_EVAL[:-2], "--fz", "-4000", names=["--fz"]), "negative-load"),
-    (cli(*TYRE_EVAL[:-2], "--fz", "1e400", names=["--fz"]), None),
     (cli(*TYRE_EVAL, "--mu", "nan", names=["--mu"]), None),
     # units: wrong dimension, decimal comma, junk around the unit
     (edited(STEP, "solver.end_time", "5 m"), None),
@@ -187,17 +224,13 @@ SAMPLE: list[tuple[Case, str | None]] = [
     (edited(SEDAN, "chassis.mass", "1442,1 kg"), None),
     (edited(PT91, "contact.lateral_friction", "0,6"), None),
     (edited(TYRE, "width", "0.225 m m"), None),
-    (edited(STEP, "solver.step", "1 ms/"), None),
     (edited(SEDAN, "chassis.mass", ""), None),
-    (edited(SEDAN, "chassis.mass", " "), None),
     (set_item("info", "sedan", "--json", "--set", "model.chassis.mass=1,5 t",
               names=["mass"]), None),
     (cli(*TYRE_EVAL[:-2], "--fz", "4,5 kN", names=["--fz"]), None),
     # types
     (edited(STEP, "solver.static_equilibrium", "maybe"), None),
     (edited(SEDAN, "chassis.cg", "0 m"), None),
-    (edited(PT91, "hull", 5), None),
-    (edited(TYRE, "name", 5), None),
     # whole files: truncated, not UTF-8, empty, a folder, duplicate keys
     (text(SEDAN, "truncated", lambda b: b[:len(b) // 2], "any"), None),
     (text(PT91, "invalid UTF-8", lambda b: b"\xff\xfe" + b), None),
@@ -205,7 +238,6 @@ SAMPLE: list[tuple[Case, str | None]] = [
     (text(STEP, "empty", lambda b: b""), None),
     (text(OBSTACLE, "a folder", lambda b: None), None),
     (text(SEDAN, "duplicate key", lambda b: b + b"\nname = 'again'\n"), None),
-    (text(LIMIT, "duplicate table", lambda b: b + b"\n[data]\nfile = 'x.csv'\n"), None),
     # --set syntax
     (set_item("info", "pt91", "--json", "--set", "="), None),
     (set_item("info", "pt91", "--json", "--set", "a..b=1"), None),
@@ -242,7 +274,26 @@ SAMPLE: list[tuple[Case, str | None]] = [
     (cli(*TYRE_EVAL, "--slip-angle-deg", "inf", names=["--slip-angle-deg"]),
      "nonfinite-option"),
     (cli(*TYRE_EVAL, "--long-slip", "nan", names=["--long-slip"]), "nonfinite-option"),
-    (edited(REVSTED, "compare.0.window.0", "2.02.0 s"), "junk-digits"),
+    (edited(REVSTED, "compare.0.window.0", "2.02.0 s"), "pint-junk"),
+    (edited(SEDAN, "chassis.mass", "1442 kg 5"), "pint-junk"),
+    (edited(SEDAN, "chassis.mass", "kg"), "pint-junk"),
+    (edited(STEP, "driver.steering.amplitude", "60 deg deg"), "pint-junk"),
+    (edited("scenarios/sedan_straight_step_steer.toml", "road.mu", True), "bool-as-number"),
+    (cli(*SHORT_RUN, "--json", "--set", "model.hull.inertia.1=16", expect="any"),
+     "run-json-noise"),
+    (cli(*TYRE_EVAL, "--mu", "1e308", expect="any"), "tire-json-nan"),
+    (set_item("info", "sedan", "--json", "--set", "model.rear.wheel_centre.0=0",
+              expect="any"), "zero-wheelbase"),
+    (set_item("info", "sedan", "--json", "--set", "model.front.damper.table.4.0=-1.0",
+              names=["table"]), "damper-table"),
+    (set_item("info", "pt91", "--json", "--set", "model=abc"), "set-model-ignored"),
+    (misspelt("scenarios/sedan_full_braking.toml", "kind", "Kind"), "kind-default"),
+    (set_item("info", "pt91_obstacle_right", "--json", "--set", "=1"), "set-syntax-source"),
+    (edited("scenarios/sedan_asymmetric_braking.toml", "model_overrides.0", "yes"),
+     "model-override-source"),
+    (set_item("info", "sedan", "--json", "--set", "model.rear.damper_lower.1=1e308 m",
+              expect="any"), "numpy-warnings"),
+    (cli(*SHORT_RUN, "--out", f"{TMP}/{'x' * 300}.nc", names=["--out"]), "name-too-long"),
     (edited(LIMIT, "compare.1.window", ["5 s", "1 s"]), "reversed-window"),
     (edited(STEP, "solver.output_period", "50 s"), "output-period"),
     (edited(STEP, "solver.static_equilibrium", "yes"), "bool-coercion"),

@@ -3,7 +3,9 @@
 unknown key or misread number, and errors in one line naming the file, key or option.
 
 Cases of a known failure class are strict xfail: when the fix lands the case passes, the test
-reports XPASS as a failure, and its marker in sample.py is to be removed. The long search is
+reports XPASS as a failure, and its marker in sample.py is to be removed. Such a case fails as
+expected only with the outcome its class shows today (sample.BUG_OUTCOME): another outcome (a
+new failure, or the harness breaking) is a plain failure. The long search is
 benchmarks/fuzz_inputs.py.
 """
 
@@ -13,7 +15,11 @@ import pytest
 
 from .mutations import Case
 from .oracle import OK, Pool, classify
-from .sample import BUGS, SAMPLE
+from .sample import BUG_OUTCOME, BUGS, SAMPLE
+
+
+class KnownFailure(AssertionError):
+    """A case failed with the outcome of its known bug class."""
 
 
 @pytest.fixture(scope="module")
@@ -24,13 +30,16 @@ def pool():
 
 
 def _param(case: Case, bug: str | None):
-    marks = [pytest.mark.xfail(strict=True, reason=BUGS[bug])] if bug else []
-    return pytest.param(case, id=case.id[:70], marks=marks)
+    marks = [pytest.mark.xfail(strict=True, raises=KnownFailure, reason=BUGS[bug])] if bug \
+        else []
+    return pytest.param(case, bug, id=case.id[:70], marks=marks)
 
 
-@pytest.mark.parametrize("case", [_param(c, b) for c, b in SAMPLE])
-def test_fuzz_case(pool, case):
+@pytest.mark.parametrize("case, bug", [_param(c, b) for c, b in SAMPLE])
+def test_fuzz_case(pool, case, bug):
     outcome, why = classify(case, pool.run_one(case))
+    if bug and outcome == BUG_OUTCOME[bug]:
+        raise KnownFailure(f"{outcome}: {why}")
     assert outcome in OK, f"{outcome}: {why}"
 
 
@@ -38,6 +47,9 @@ def test_sample_covers_every_mutation_family():
     families = {c.family for c, _ in SAMPLE}
     assert families == {"file", "set", "option"}
     assert all(bug in BUGS for _, bug in SAMPLE if bug)
+    assert set(BUG_OUTCOME) == set(BUGS)
+    assert set(BUG_OUTCOME.values()) <= {"TRACEBACK", "HANG", "HUGE-ERROR", "MULTI-LINE",
+                                         "VAGUE-ERROR", "BAD-JSON", "SUSPICIOUS-ACCEPT"}
     assert len({c.id for c, _ in SAMPLE}) == len(SAMPLE)  # pytest ids stay distinct
 
 
