@@ -23,13 +23,15 @@ BUGS = {
                   "(config.read_toml and config._parse_value catch only TOMLDecodeError)",
     "set-into-scalar": "TypeError in config._set: --set with a sub-key below a list element "
                        "that is a value (model.points.P1.1.x=...)",
-    "name-too-long": "OSError 'File name too long' from Path.is_file()/exists() on a long "
-                     "argument (cli._is_model_file, resources, tire.params.resolve_tire, "
-                     "validation.case.load_case, console.writable_output)",
+    "name-too-long": "OSError 'File name too long' from Path.is_file()/exists()/open() on a "
+                     "long name (cli._is_model_file, resources._resolve, "
+                     "tire.params.resolve_tire, validation.case.load_case, "
+                     "console.writable_output, tire.plots.plot_curves)",
     "unreadable-file": "OSError reading a file that exists but cannot be read "
                        "(/proc/self/mem): config.read_toml catches only decode errors",
-    "builtin-list": "the 'no such file or built-in scenario' line lists every built-in "
-                    "scenario: over 300 characters",
+    "builtin-list": "resources._resolve: the 'no such file or built-in scenario' line lists "
+                    "every built-in scenario (over 300 characters), also for info/dae/keys of "
+                    "a model",
     "long-key": "a --set key of thousands of characters is echoed whole in the error line",
     "newline-key": "a --set key with a newline gives a two-line error",
     "scenario-without-model": "a scenario file without 'model' is read as a model file: the "
@@ -63,12 +65,16 @@ BUGS = {
     "reversed-window": "a comparison window [5 s, 1 s] (end before start) is accepted",
     "output-period": "solver.output_period longer than solver.end_time is accepted",
     "bool-coercion": "a boolean key accepts 1, 0, 'yes' (pydantic lax bool)",
-    "echo-long-value": "the error line echoes a 600-digit value whole (over 300 characters)",
+    "echo-long-value": "units.parse_quantity quotes the whole string in \"'...' is too large "
+                       "for a float\": a 600-digit value gives a 750-character line",
     "negative-load": "tire eval accepts a negative --fz (a load that pulls the tyre up)",
-    "curves-out": "tire curves does not check --out before plotting: FileNotFoundError in "
-                  "tire/plots.py (plot_curves) for /proc/x.png",
-    "hang-static": "static equilibrium never returns for a degenerate strut (top mount "
-                   "on the centre line): car_simulation._static_solve, mbs.SolveStatic",
+    "curves-out": "tire curves does not check --out first (console.writable_output): "
+                  "FileNotFoundError/IsADirectoryError in tire.plots.plot_curves, "
+                  "FileExistsError in tire.cli.curves (out.parent.mkdir)",
+    "hang-static": "core.solver.solve_static never returns for a degenerate car (strut top "
+                   "mount on the centre line): Exudyn's adaptive load steps "
+                   "(staticSolver.adaptiveStep) shrink towards 1e-8; without them the solve "
+                   "fails in 0.4 s",
 }
 
 BUG_OUTCOME = {
