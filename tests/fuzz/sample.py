@@ -50,6 +50,10 @@ BUGS = {
                      "not console.json_text)",
     "zero-wheelbase": "ZeroDivisionError in vehicles/car.py estimated_preloads for a zero "
                       "wheelbase (rear.wheel_centre.0 = 0)",
+    "absurd-value": "finite values the loader accepts crash the build: a track gauge of "
+                    "5e-324 m (LinAlgError, vehicles/tracked.py design_wheel_loads), a course "
+                    "start of 1e308 m (ValueError, driver/course_line.py plan_line), a reaction "
+                    "delay of 2**64 s (OverflowError, driver/path_follower.py __init__)",
     "damper-table": "a damper table whose x do not increase passes validation and raises "
                     "ValueError in core/assembly.py from_table at build",
     "set-model-ignored": "--set model=... on a model command (info/dae/keys pt91) is accepted "
@@ -80,7 +84,8 @@ BUGS = {
 BUG_OUTCOME = {
     "deep-nesting": "TRACEBACK", "int-digits": "TRACEBACK", "set-into-scalar": "TRACEBACK",
     "name-too-long": "TRACEBACK", "unreadable-file": "TRACEBACK", "curves-out": "TRACEBACK",
-    "zero-wheelbase": "TRACEBACK", "damper-table": "TRACEBACK", "hang-static": "HANG",
+    "zero-wheelbase": "TRACEBACK", "absurd-value": "TRACEBACK", "damper-table": "TRACEBACK",
+    "hang-static": "HANG",
     "builtin-list": "HUGE-ERROR", "long-key": "HUGE-ERROR", "echo-long-value": "HUGE-ERROR",
     "newline-key": "MULTI-LINE", "numpy-warnings": "MULTI-LINE",
     "scenario-without-model": "VAGUE-ERROR", "kind-default": "VAGUE-ERROR",
@@ -290,6 +295,13 @@ SAMPLE: list[tuple[Case, str | None]] = [
     (cli(*TYRE_EVAL, "--mu", "1e308", expect="any"), "tire-json-nan"),
     (set_item("info", "sedan", "--json", "--set", "model.rear.wheel_centre.0=0",
               expect="any"), "zero-wheelbase"),
+    (set_item("dae", "pt91", "--json", "--set", "model.road_wheels.track_gauge=5e-324",
+              expect="any"), "absurd-value"),
+    (set_item("info", "sedan_double_lane_change", "--json", "--set",
+              "driver.path_following.path.course_start=1e308 m", expect="any"), "absurd-value"),
+    (set_item("info", "sedan_double_lane_change", "--json", "--set",
+              f"driver.path_following.reaction_delay={2**64 + 1}", expect="any"),
+     "absurd-value"),
     (set_item("info", "sedan", "--json", "--set", "model.front.damper.table.4.0=-1.0",
               names=["table"]), "damper-table"),
     (set_item("info", "pt91", "--json", "--set", "model=abc"), "set-model-ignored"),
