@@ -136,7 +136,9 @@ def _key_mutation(rng: random.Random, path, scenario: str | None):
         same = parts[i].strip() == old  # spaces around a part are not a typo
         return ".".join(parts), "key:typo", "any" if free or same else "reject"
     if pick == "no_prefix" and path[0] == "model" and scenario:
-        return ".".join(parts[1:]), "key:no_model_prefix", "reject"
+        own = {p for p, _ in walk(_data("scenarios", scenario))}  # 'name' is the scenario's too
+        return ".".join(parts[1:]), "key:no_model_prefix", "any" if tuple(path[1:]) in own \
+            else "reject"
     if pick == "double_prefix" and path[0] == "model":
         return "model." + ".".join(parts), "key:double_prefix", "reject"
     ints = [i for i, p in enumerate(path) if isinstance(p, int)]

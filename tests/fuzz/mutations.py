@@ -392,7 +392,7 @@ def _leaf_mutations(rng: random.Random, data: dict, kind: str):
     if choice == "add_key":
         tables = [p for p, v in nodes if isinstance(v, dict)] + [()]
         table = rng.choice(tables)
-        new_key = rng.choice(["extra", "mass", "Mass", "unit", "comment", "value", "x"])
+        new_key = rng.choice(["extra", "Mass", "comment", "unknown_key", "zz"])  # no field
         if new_key in get(data, table):
             new_key = "zz_" + new_key
         expect = "any" if tuple(table) in FREE_FORM else "reject"
