@@ -28,7 +28,7 @@ from .console import (
     writable_folder,
     writable_output,
 )
-from .errors import InputError, SimulationError, did_you_mean
+from .errors import InputError, SimulationError, did_you_mean, one_line
 from .paths import is_file
 
 
@@ -89,7 +89,7 @@ def run(scenario: Annotated[str, typer.Argument(help="built-in scenario name or 
     _print_summary(result.summary(), as_json, sim.scenario.name)
     if problems:
         for line in problems:
-            typer.echo(f"error: {line}", err=True)
+            typer.echo(f"error: {one_line(line)}", err=True)
         raise typer.Exit(EXIT_FAILED)
 
 

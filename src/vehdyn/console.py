@@ -24,7 +24,7 @@ import typer
 from typer.core import TyperGroup
 
 from .config import COMMAND_LINE
-from .errors import InputError, SimulationError
+from .errors import InputError, SimulationError, one_line
 from .paths import exists, is_dir
 
 EXIT_FAILED, EXIT_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 1, 2, 3, 130
@@ -32,7 +32,7 @@ EXIT_FAILED, EXIT_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 1, 2, 3, 130
 
 def fail(message: str, code: int) -> typer.Exit:
     """Print 'error: message' on stderr; the Exit to raise with `code`."""
-    typer.echo(f"error: {message}", err=True)
+    typer.echo(f"error: {one_line(message)}", err=True)
     return typer.Exit(code)
 
 
@@ -68,8 +68,8 @@ class OneLineErrors(TyperGroup):
                 return self._exit(0, standalone_mode)
             ctx = getattr(exc, "ctx", None)
             command = ctx.command_path if ctx is not None else "vehdyn"
-            typer.echo(f"error: {COMMAND_LINE}: {exc.format_message()} "
-                       f"(see '{command} --help')", err=True)
+            typer.echo("error: " + one_line(f"{COMMAND_LINE}: {exc.format_message()} "
+                                            f"(see '{command} --help')"), err=True)
             code = EXIT_INPUT
         except (KeyboardInterrupt, typer.Abort):
             typer.echo("error: interrupted", err=True)
@@ -137,8 +137,17 @@ def writable_output(path: Path | None, suffixes: tuple[str, ...], option: str) -
         raise InputError(f"{path} is a folder, expected a file", source=COMMAND_LINE,
                          key=option)
     writable_folder(path.parent, option)
-    if exists(path) and not _can_append(path):
-        raise InputError(f"cannot write {path} (read-only)", source=COMMAND_LINE, key=option)
+    if exists(path):
+        if not _can_append(path):
+            raise InputError(f"cannot write {path} (read-only)", source=COMMAND_LINE,
+                             key=option)
+        return
+    try:  # the name itself (too long for the file system, say)
+        path.open("ab").close()
+        path.unlink()
+    except OSError as exc:
+        raise InputError(f"cannot write {path} ({exc.strerror or exc})", source=COMMAND_LINE,
+                         key=option) from None
 
 
 def writable_folder(folder: Path | None, option: str) -> None:

@@ -26,7 +26,7 @@ class InputError(Exception):
         long key or source shortened)."""
         where = ": ".join(_clip(p, 160) for p in (self.source, self.key) if p)
         text = f"{where}: {self.message}" if where else self.message
-        return text.replace("\r", "\\r").replace("\n", "\\n")
+        return one_line(text)
 
 
 class SimulationError(Exception):
@@ -46,6 +46,16 @@ class SimulationError(Exception):
         what = "interrupted" if interrupted else "solver failed"
         super().__init__(f"{what} at t = {time:.4g} s: {message}" if message else
                          f"{what} at t = {time:.4g} s")
+
+
+LINE_LIMIT = 290
+"""longest error message [characters] (300 with "error: "): a name of thousands of
+characters is shortened"""
+
+
+def one_line(text: str) -> str:
+    """text on one line (line breaks shown as \\n), shortened to LINE_LIMIT characters."""
+    return _clip(text.replace("\r", "\\r").replace("\n", "\\n"), LINE_LIMIT)
 
 
 def _clip(text: str, limit: int) -> str:
