@@ -13,7 +13,7 @@ from typing import Annotated
 
 import typer
 
-from . import __version__, resources
+from . import __version__, registry, resources
 from .config import COMMAND_LINE, read_toml
 from .console import (
     EXIT_FAILED,
@@ -366,6 +366,9 @@ def list_builtins() -> None:
     typer.echo("validation cases:")
     for case in shipped_cases():
         typer.echo(f"  {case.name:<24} {case.spec.description}")
+    for group, label in (("vehicle_kinds", "vehicle kinds"), ("templates", "suspension templates"),
+                         ("tires", "tyre models")):
+        typer.echo(f"{label}: {', '.join(registry.names(group))}")
 
 
 _register_subcommands()

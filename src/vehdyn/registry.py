@@ -81,7 +81,12 @@ def get(group: Group, name: str, source: str | None = None, key: str | None = No
             hint = did_you_mean(name, known)
             raise InputError(f"unknown {_WHAT[group]} {name!r}{hint} (known: "
                              f"{', '.join(known)})", source=source, key=key)
-        _LOADED[group][name] = _load(target)
+        try:
+            _LOADED[group][name] = _load(target)
+        except (ImportError, AttributeError) as exc:  # a broken or missing plug-in
+            raise InputError(f"the {_WHAT[group]} {name!r} cannot be loaded from {target} "
+                             f"({type(exc).__name__}: {exc})", source=source,
+                             key=key) from None
     return _LOADED[group][name]
 
 
