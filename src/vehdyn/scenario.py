@@ -110,8 +110,13 @@ def scenario_from_data(data: dict, path: Path, scen_over: list[str] | None = Non
     only names them in errors) and its vehicle's parameters with model_over applied."""
     scenario = validate(Scenario, data, str(path), base=path.parent, overrides=scen_over)
     model_path = resources.model_of_scenario(scenario.model, path)
-    model = load_model(model_path, model_over, file_overrides=scenario.model_overrides,
-                       file_overrides_source=f"{path}: model_overrides")
+    try:
+        model = load_model(model_path, model_over, file_overrides=scenario.model_overrides,
+                           file_overrides_source=f"{path}: model_overrides")
+    except InputError as exc:
+        if exc.source != str(model_path) or exc.key is not None:
+            raise
+        raise InputError(f"{model_path}: {exc.message}", source=str(path), key="model") from None
     _check_pairing(scenario, model, str(path))
     return scenario, model
 

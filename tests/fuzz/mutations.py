@@ -352,7 +352,7 @@ def command_for(rng: random.Random, shipped: Shipped, file: str) -> tuple[list[s
         return (["dae", p, "--json"] if rng.random() < 0.15 else ["info", p, "--json"]), 60.0
     if shipped.kind == "tire":
         if rng.random() < 0.15:
-            return ["info", "sedan", "--json", "--set", f"model.front_wheels.tire={p}"], 60.0
+            return ["info", "sedan", "--json", "--set", f"model.axles.front.wheel.tire={p}"], 60.0
         if rng.random() < 0.05:
             return ["tire", "curves", p, "--out", f"{TMP}/curves.png"], 120.0
         return ["tire", "eval", p, "--fz", "4000", "--json"], 60.0

@@ -254,6 +254,11 @@ def _all_finite(obj) -> bool:
     return True
 
 
+def _named(name: str, line: str) -> bool:
+    """Whether the line names `name`; a very long name may be shortened (its start shown)."""
+    return name in line or (len(name) > 100 and name[:60] in line)
+
+
 def _one_line(case: Case, lines: list[str], names: list[str]) -> tuple[str, str] | None:
     """The failure of an error report's form, or None when it is one good line (naming one of
     names, and one of the case's key names, when given)."""
@@ -266,7 +271,7 @@ def _one_line(case: Case, lines: list[str], names: list[str]) -> tuple[str, str]
         return "HUGE-ERROR", f"{len(line)} chars: {line[:200]}"
     if any(d.count(": ") > 1 for d in re.findall(r"\{'[^{}]*\}", line)):
         return "ECHOES-INPUT", line  # a table of the input, not just the one bad value
-    if names and not any(n and n in line for n in names):
+    if names and not any(n and _named(n, line) for n in names):
         return "VAGUE-ERROR", line
     if names and case.key_names and not any(k and k in line for k in case.key_names):
         return "VAGUE-ERROR", f"names no key of {case.key_names}: {line}"
