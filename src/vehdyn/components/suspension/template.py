@@ -96,6 +96,8 @@ class Corner:
         spring_params: the corner's spring (for the preload trim)
         points: the side's hardpoints in the design frame [m]
         bearing: the wheel bearing joint
+        links: the corner's other bodies (control arms, links), for the initial state, body
+          counts and masses
     """
 
     name: str
@@ -108,6 +110,7 @@ class Corner:
     spring_params: SpringParameters
     points: dict[str, np.ndarray]
     bearing: int = -1
+    links: list[Body] = field(default_factory=list)
 
 
 @dataclass

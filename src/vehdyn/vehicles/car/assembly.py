@@ -71,10 +71,11 @@ class Car:
 
     @property
     def bodies(self) -> list[Body]:
-        """All rigid bodies: chassis, carriers (each once), wheels, rack."""
+        """All rigid bodies: chassis, carriers (each once), wheels, the corners' links
+        (arms), rack."""
         out = [self.chassis]
         for c in self.corners.values():
-            out += [b for b in (c.carrier, c.wheel) if b not in out]
+            out += [b for b in (c.carrier, c.wheel, *c.links) if b not in out]
         return out + [self.steering.rack]
 
     @property
