@@ -1,0 +1,208 @@
+"""Double wishbone (short-long arm, double A-arm), template 'double_wishbone'.
+
+Topology of one corner:
+
+- the upright (knuckle) is the wheel carrier, a rigid body; the wheel turns on it in a revolute
+  joint;
+- the upper control arm is a massless A-arm: its ball joint on the upright keeps its distance to
+  both body pivots (2 distance constraints);
+- the lower control arm is a rigid body turning on the car body about the axis through its two
+  pivots (a ball joint at the front pivot and the rear pivot held on the axis: a revolute joint
+  in 3 + 2 constraints whose two bearing forces can be read apart) and holding the upright in
+  its ball joint (spherical joint, 3 constraints). It is a body, not a massless A-arm,
+  because the coil-over seats on it (its pose is needed) and it is the heavy arm, whose
+  inertia belongs to the unsprung mass;
+- the tie rod is a massless link from the steering arm to the rack, or to the body on an axle
+  that is not steered (a toe link) (1 constraint);
+- spring and damper act along their lines, from a seat on the lower arm (or on the upright) to
+  the body.
+
+Degrees of freedom of a corner: lower arm 6 - 5 = 1, upright 6 - 3 - 2 - 1 = 0, so 1 (wheel
+travel) for a given rack position, plus the wheel's spin.
+
+The upper arm's mass is not a body: give the upright its outer share (the arm's weight splits
+between its ball joint and its pivots by the lever of its CG) and the car body the rest.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+import exudyn as exu
+import numpy as np
+from pydantic import Field
+
+from ...core.assembly import (
+    Body,
+    add_distance,
+    add_rigid_body,
+    add_spherical,
+    body_inertia,
+    frame_with_x,
+)
+from ...units import Mass, Point, PrincipalInertia
+from ..wheel import WheelParameters, add_wheel
+from .elements import add_coil_spring, add_damper
+from .template import (
+    AxleContext,
+    Corner,
+    IndependentSuspension,
+    MassPoint,
+    MountChannel,
+    SuspensionParameters,
+    side_points,
+)
+
+OV = exu.OutputVariableType
+VERTICAL = np.array([0.0, 0.0, 1.0])
+
+
+class DoubleWishboneParameters(SuspensionParameters):
+    """Double wishbone (left side): upper A-arm (massless), lower arm (a body on a pivot axis),
+    upright, tie rod, coil-over spring and damper."""
+
+    template: Literal["double_wishbone"] = "double_wishbone"
+    upper_ball_joint: Point
+    """upper arm's ball joint on the upright [m]"""
+    uca_front_pivot: Point
+    """upper control arm pivot on the body, front [m]"""
+    uca_rear_pivot: Point
+    """upper control arm pivot on the body, rear [m]"""
+    lower_ball_joint: Point
+    """lower arm's ball joint on the upright [m]"""
+    lca_front_pivot: Point
+    """lower control arm pivot on the body, front (with the rear one: the arm's axis) [m]"""
+    lca_rear_pivot: Point
+    """lower control arm pivot on the body, rear [m]"""
+    tie_rod_outer: Point
+    """tie-rod joint on the upright's steering arm [m]"""
+    tie_rod_inner: Point
+    """tie-rod joint on the rack (on the body when the axle is not steered: a toe link) [m]"""
+    spring_lower: Point
+    """spring seat on the lower arm (or the upright, see seats_on) [m]"""
+    spring_upper: Point
+    """spring seat on the body [m]"""
+    damper_lower: Point
+    """damper eye on the lower arm (or the upright) [m]"""
+    damper_upper: Point
+    """damper eye on the body [m]"""
+    seats_on: Literal["lower_arm", "upright"] = "lower_arm"
+    """the body the lower spring seat and damper eye belong to"""
+    upright_mass: Annotated[Mass, Field(gt=0.0)]
+    """upright with hub and brake, plus the upper arm's outer share [kg]"""
+    upright_cg: Point
+    """[m]"""
+    upright_inertia: PrincipalInertia
+    """about the upright's CG, design axes [kg*m^2]"""
+    lower_arm_mass: Annotated[Mass, Field(gt=0.0)]
+    """[kg]"""
+    lower_arm_cg: Point
+    """[m]"""
+    lower_arm_inertia: PrincipalInertia
+    """about the lower arm's CG, design axes [kg*m^2]"""
+
+
+def spring_motion_ratio(params: DoubleWishboneParameters) -> float:
+    """Spring length change per wheel travel at design [-]: the lower arm turns about its
+    pivot axis and the upright follows its ball joint, whose vertical speed stands for the
+    wheel's (exact for an upright that translates; the static solve trims the rest)."""
+    p = {k: np.asarray(v, float) for k, v in params.hardpoints().items()}
+    line = p["spring_upper"] - p["spring_lower"]
+    line /= np.linalg.norm(line)
+    if params.seats_on == "upright":
+        return abs(float(line @ VERTICAL))
+    axis = p["lca_front_pivot"] - p["lca_rear_pivot"]
+    axis /= np.linalg.norm(axis)
+    seat_velocity = np.cross(axis, p["spring_lower"] - p["lca_rear_pivot"])
+    joint_velocity = np.cross(axis, p["lower_ball_joint"] - p["lca_rear_pivot"])
+    return abs(float(seat_velocity @ line) / float(joint_velocity @ VERTICAL))
+
+
+def add_arm_pivots(mbs, body: Body, arm: Body, front, rear, name: str) -> tuple[int, int]:
+    """The arm turns on the body about the axis through its front and rear pivots [m]: the
+    front pivot a ball joint (3 constraints), the rear pivot held on the axis (2), i.e. a
+    revolute joint whose two bearing forces can be read apart. Both joints work in the pivot
+    frame, fixed in the body: x along the axis (front minus rear), y horizontal
+    (z_global x x), z the third, near vertical; their force outputs (ForceLocal) are the
+    forces of the body on the arm in that frame."""
+    frame = frame_with_x(np.subtract(front, rear))
+
+    def joint(point, constrained, which):
+        return mbs.CreateGenericJoint(name=f"{name}_{which}",
+                                      itemNumbers=[body.body, arm.body],
+                                      position=list(map(float, point)),
+                                      rotationMatrixAxes=frame, constrainedAxes=constrained,
+                                      show=False)
+
+    return joint(front, [1, 1, 1, 0, 0, 0], "front"), joint(rear, [0, 1, 1, 0, 0, 0], "rear")
+
+
+class DoubleWishbone(IndependentSuspension):
+    """The double wishbone template."""
+
+    tag = "double_wishbone"
+    parameters = DoubleWishboneParameters
+    steerable = True
+
+    def build_side(self, axle: AxleContext, params: DoubleWishboneParameters,
+                   side: int) -> Corner:
+        name = axle.corner_name(side)
+        mbs, chassis = axle.mbs, axle.chassis
+        p = side_points(params, side)
+        upright = add_rigid_body(mbs, f"upright_{name}", p["upright_cg"],
+                                 body_inertia(params.upright_mass, params.upright_inertia),
+                                 axle.gravity)
+        lower_arm = add_rigid_body(mbs, f"lower_arm_{name}", p["lower_arm_cg"],
+                                   body_inertia(params.lower_arm_mass, params.lower_arm_inertia),
+                                   axle.gravity)
+        wheel, bearing = add_wheel(mbs, name, upright, p["wheel_centre"], axle.wheel,
+                                   axle.gravity)
+        lca_front, lca_rear = add_arm_pivots(mbs, chassis, lower_arm, p["lca_front_pivot"],
+                                             p["lca_rear_pivot"], f"lca_{name}")
+        rack = axle.rack or chassis
+        mounts = {
+            "uca_front": add_distance(mbs, chassis, upright, p["uca_front_pivot"],
+                                      p["upper_ball_joint"], name=f"uca_front_{name}"),
+            "uca_rear": add_distance(mbs, chassis, upright, p["uca_rear_pivot"],
+                                     p["upper_ball_joint"], name=f"uca_rear_{name}"),
+            "lca_front": lca_front,
+            "lca_rear": lca_rear,
+            "lower_ball_joint": add_spherical(mbs, lower_arm, upright, p["lower_ball_joint"],
+                                              name=f"lower_ball_joint_{name}"),
+            "tie_rod": add_distance(mbs, rack, upright, p["tie_rod_inner"], p["tie_rod_outer"],
+                                    name=f"tie_rod_{name}"),
+        }
+        seat = lower_arm if params.seats_on == "lower_arm" else upright
+        spring = add_coil_spring(mbs, seat, chassis, p["spring_lower"], p["spring_upper"],
+                                 params.spring, axle.preloads[name], f"spring_{name}",
+                                 axle.keep_alive)
+        damper = add_damper(mbs, seat, chassis, p["damper_lower"], p["damper_upper"],
+                            params.damper, f"damper_{name}", axle.keep_alive)
+        return Corner(name, side, upright, wheel, mounts, spring, damper, params.spring, p,
+                      bearing, links=[lower_arm])
+
+    def side_mass_points(self, params: DoubleWishboneParameters,
+                         wheel: WheelParameters) -> list[MassPoint]:
+        return [MassPoint(params.upright_mass, params.upright_cg),
+                MassPoint(params.lower_arm_mass, params.lower_arm_cg),
+                MassPoint(wheel.mass, params.wheel_centre)]
+
+    def spring_preload_guess(self, params: DoubleWishboneParameters,
+                             wheel_load: float) -> float:
+        # virtual work: the spring force times its length change equals the load times the
+        # wheel travel
+        return wheel_load / max(spring_motion_ratio(params), 1e-3)
+
+    def mount_channels(self, corner: Corner) -> list[MountChannel]:
+        n, m = corner.name, corner.mounts
+        out = [MountChannel(f"{key}_{n}.force", "N", f"{what} {n} force, tension +", m[key],
+                            OV.Force, None, -1.0)
+               for key, what in (("tie_rod", "tie rod"), ("uca_front", "upper arm front link"),
+                                 ("uca_rear", "upper arm rear link"))]
+        frame = "pivot frame: x along the arm's axis, y horizontal, z near vertical"
+        for key, what, axes in (("lca_front", "front", "xyz"), ("lca_rear", "rear", "yz")):
+            out += [MountChannel(f"{key}_{n}.f{axis}", "N",
+                                 f"lower-arm {what} pivot {n}: force of the body on the arm, "
+                                 f"{axis} ({frame})", m[key], OV.ForceLocal, "xyz".index(axis),
+                                 1.0) for axis in axes]
+        return out
