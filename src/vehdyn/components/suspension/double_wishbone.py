@@ -54,7 +54,6 @@ from .template import (
 )
 
 OV = exu.OutputVariableType
-VERTICAL = np.array([0.0, 0.0, 1.0])
 
 
 class DoubleWishboneParameters(SuspensionParameters):
@@ -103,19 +102,33 @@ class DoubleWishboneParameters(SuspensionParameters):
 
 
 def spring_motion_ratio(params: DoubleWishboneParameters) -> float:
-    """Spring length change per wheel travel at design [-]: the lower arm turns about its
-    pivot axis and the upright follows its ball joint, whose vertical speed stands for the
-    wheel's (exact for an upright that translates; the static solve trims the rest)."""
+    """Spring length change per vertical travel of the tyre's contact point (on the ground
+    below the wheel centre) at design [-], from the velocities of the mechanism: the lower
+    arm turns about its pivot axis at a unit rate, the upright's angular velocity follows from
+    the upper-arm links and the tie rod keeping their lengths (3 linear equations)."""
     p = {k: np.asarray(v, float) for k, v in params.hardpoints().items()}
-    line = p["spring_upper"] - p["spring_lower"]
-    line /= np.linalg.norm(line)
-    if params.seats_on == "upright":
-        return abs(float(line @ VERTICAL))
     axis = p["lca_front_pivot"] - p["lca_rear_pivot"]
     axis /= np.linalg.norm(axis)
-    seat_velocity = np.cross(axis, p["spring_lower"] - p["lca_rear_pivot"])
-    joint_velocity = np.cross(axis, p["lower_ball_joint"] - p["lca_rear_pivot"])
-    return abs(float(seat_velocity @ line) / float(joint_velocity @ VERTICAL))
+    joint = p["lower_ball_joint"]
+    joint_velocity = np.cross(axis, joint - p["lca_rear_pivot"])
+    links = [(p["upper_ball_joint"], p["uca_front_pivot"]),
+             (p["upper_ball_joint"], p["uca_rear_pivot"]),
+             (p["tie_rod_outer"], p["tie_rod_inner"])]
+    # d/dt |a - b| = 0 for a on the upright: (v_joint + w x (a - joint)) . (a - b) = 0
+    rows = np.array([np.cross(a - joint, a - b) for a, b in links])
+    rhs = np.array([-joint_velocity @ (a - b) for a, b in links])
+    omega = np.linalg.solve(rows, rhs)
+
+    def upright_velocity(point):
+        return joint_velocity + np.cross(omega, point - joint)
+
+    contact = p["wheel_centre"] * [1.0, 1.0, 0.0]
+    seat = p["spring_lower"]
+    seat_velocity = (np.cross(axis, seat - p["lca_rear_pivot"])
+                     if params.seats_on == "lower_arm" else upright_velocity(seat))
+    line = seat - p["spring_upper"]
+    line /= np.linalg.norm(line)
+    return abs(float(seat_velocity @ line) / float(upright_velocity(contact)[2]))
 
 
 def add_arm_pivots(mbs, body: Body, arm: Body, front, rear, name: str) -> tuple[int, int]:
@@ -190,7 +203,7 @@ class DoubleWishbone(IndependentSuspension):
     def spring_preload_guess(self, params: DoubleWishboneParameters,
                              wheel_load: float) -> float:
         # virtual work: the spring force times its length change equals the load times the
-        # wheel travel
+        # contact point's travel (the unsprung weights aside)
         return wheel_load / max(spring_motion_ratio(params), 1e-3)
 
     def mount_channels(self, corner: Corner) -> list[MountChannel]:
