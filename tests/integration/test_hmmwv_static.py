@@ -1,0 +1,109 @@
+"""The HMMWV (double wishbones front and rear) at rest: DOF counted by hand, static wheel
+loads, the design ride height after the preload trim, and the body-mount channels of a corner
+in equilibrium with its tyre and spring."""
+
+import json
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from vehdyn.cli import app
+from vehdyn.components.suspension.double_wishbone import spring_motion_ratio
+from vehdyn.simulation import open_model_at_rest
+from vehdyn.vehicles.car.assembly import rigid_car_wheel_loads, sprung_axle_loads
+from vehdyn.vehicles.car.channels import mount_forces
+
+
+@pytest.fixture(scope="module")
+def sim():
+    s = open_model_at_rest("hmmwv")
+    s.solve_static()
+    return s
+
+
+def test_vehdyn_info_counts_the_dof_of_the_mechanism():
+    res = CliRunner().invoke(app, ["info", "hmmwv", "--json"])
+    assert res.exit_code == 0, res.stdout
+    info = json.loads(res.stdout.strip().splitlines()[-1])
+    # bodies: chassis, rack, and per corner upright, lower arm and wheel
+    assert info["n_bodies"] == 2 + 4 * 3
+    # coordinates: 6 per body, plus the steering-wheel angle
+    assert info["n_coordinates"] == 6 * 14 + 1
+    # constraints per corner: lower-arm pivots 3 + 2, lower ball joint 3, two upper-arm links,
+    # tie rod 1, wheel bearing 5; the rack's prismatic guide 5, the steering-wheel angle 1
+    assert info["n_constraint_equations"] == 4 * (5 + 3 + 2 + 1 + 5) + 5 + 1
+    # DOF: body 6, one travel per corner, rack 1, four wheel spins
+    assert info["dof"] == 6 + 4 + 1 + 4 == info["n_coordinates"] - info["n_constraint_equations"]
+    assert info["redundant_constraints"] == 0
+    assert info["dof_split"] == {"chassis": 6, "suspension_and_steering": 5, "wheels": 4}
+    assert info["axles"]["front"]["template"] == "double_wishbone"
+    # the static loads vehdyn info reports carry the weight
+    weight = info["total_mass"] * 9.81
+    assert sum(info["static_wheel_loads"].values()) == pytest.approx(weight, rel=1e-6)
+
+
+def test_static_wheel_loads_sum_to_weight_and_split_by_the_cg(sim):
+    loads = sim.static_wheel_loads()
+    weight = sim.model.total_mass * sim.scenario.gravity
+    assert loads.sum() == pytest.approx(weight, rel=1e-6)
+    # the bodies built are the mass points the model lists
+    assert sum(b.mass for b in sim.vehicle.bodies) == pytest.approx(sim.model.total_mass,
+                                                                     rel=1e-12)
+    assert loads == pytest.approx(rigid_car_wheel_loads(sim.model, sim.scenario.gravity),
+                                  rel=5e-3)
+    assert loads[0] == pytest.approx(loads[1], rel=1e-9)  # symmetric vehicle
+    assert loads[2] == pytest.approx(loads[3], rel=1e-9)
+
+
+def test_trimmed_preloads_hold_the_design_ride_height(sim):
+    assert max(abs(x) for x in sim.vehicle.spring_extensions(sim.mbs).values()) < 1e-4
+    # the model's wheel centres sit at the tyres' loaded radius: the body moves < 1 mm
+    q = sim.mbs.systemData.GetODE2Coordinates()
+    i = int(sim.mbs.GetNodeODE2Index(sim.vehicle.car.chassis.node))
+    assert abs(q[i + 2]) < 1e-3
+    # the template's guess (sprung load over the spring's motion ratio) is within 10 %
+    g = sim.scenario.gravity
+    for axle, load in zip(sim.model.axles, sprung_axle_loads(sim.model, g), strict=True):
+        guess = load / 2.0 / spring_motion_ratio(axle.suspension)
+        trimmed = sim.vehicle.car.preloads[f"{axle.corner_label}L"]
+        assert guess == pytest.approx(trimmed, rel=0.1)
+
+
+def unit(a, b):
+    d = np.subtract(b, a)
+    return d / np.linalg.norm(d)
+
+
+def pivot_frame(s):
+    """The lower-arm pivot frame: x along the axis, y horizontal, z the third."""
+    x = unit(s.lca_rear_pivot, s.lca_front_pivot)
+    y = np.cross([0.0, 0.0, 1.0], x)
+    y /= np.linalg.norm(y)
+    return np.column_stack([x, y, np.cross(x, y)])
+
+
+@pytest.mark.parametrize("corner, axle", [(0, "front"), (2, "rear")])
+def test_the_mount_channels_hold_the_corner_against_tyre_and_weight(sim, corner, axle):
+    """Upright, lower arm and wheel of a left corner at rest: the tyre's vertical force, the
+    weights and the forces the channels report (upper-arm links and tie rod tension +,
+    spring compression +, lower-arm pivots in the pivot frame) balance."""
+    s = sim.model.axle(axle).suspension
+    name = sim.vehicle.car.params.corner_names[corner]
+    value = {}
+    for m, f in zip(sim.vehicle.mounts, mount_forces(sim.mbs, sim.vehicle.mounts), strict=True):
+        value[m.channel] = value.get(m.channel, 0.0) + f  # a spring's linear and nonlinear part
+    total = np.array([0.0, 0.0, sim.static_wheel_loads()[corner]])
+    mass = s.upright_mass + s.lower_arm_mass + sim.model.axle(axle).wheel.mass
+    total += [0.0, 0.0, -mass * sim.scenario.gravity]
+    for link, outer, inner in (("uca_front", s.upper_ball_joint, s.uca_front_pivot),
+                               ("uca_rear", s.upper_ball_joint, s.uca_rear_pivot),
+                               ("tie_rod", s.tie_rod_outer, s.tie_rod_inner)):
+        total += value[f"{link}_{name}.force"] * unit(outer, inner)  # tension pulls inwards
+    total += value[f"spring_{name}.force"] * unit(s.spring_upper, s.spring_lower)
+    frame = pivot_frame(s)
+    total += frame @ [value[f"lca_front_{name}.f{a}"] for a in "xyz"]
+    total += frame @ [0.0, value[f"lca_rear_{name}.fy"], value[f"lca_rear_{name}.fz"]]
+    assert np.abs(total) == pytest.approx(np.zeros(3), abs=10.0)  # N, of 6.5 kN wheel load
+    # the spring carries the corner: its force well above the wheel load (motion ratio < 1)
+    assert value[f"spring_{name}.force"] > 1.5 * sim.static_wheel_loads()[corner]
