@@ -1,6 +1,6 @@
 """The HMMWV (double wishbones front and rear) at rest: DOF counted by hand, static wheel
 loads, the design ride height after the preload trim, and the body-mount channels of a corner
-in equilibrium with its tyre and spring."""
+in equilibrium with its tyre and spring; and its start at speed."""
 
 import json
 
@@ -107,3 +107,34 @@ def test_the_mount_channels_hold_the_corner_against_tyre_and_weight(sim, corner,
     assert np.abs(total) == pytest.approx(np.zeros(3), abs=10.0)  # N, of 6.5 kN wheel load
     # the spring carries the corner: its force well above the wheel load (motion ratio < 1)
     assert value[f"spring_{name}.force"] > 1.5 * sim.static_wheel_loads()[corner]
+
+
+def test_a_coil_over_on_the_upright_carries_the_corner_with_its_own_motion_ratio():
+    """The front coil-over seated on the upright at the same point: the spring now moves
+    almost with the wheel, so its preload is about the sprung corner load."""
+    s = open_model_at_rest("hmmwv", ["model.axles.front.suspension.seats_on=upright"])
+    s.solve_static()
+    loads = s.static_wheel_loads()
+    assert loads.sum() == pytest.approx(s.model.total_mass * s.scenario.gravity, rel=1e-6)
+    assert max(abs(x) for x in s.vehicle.spring_extensions(s.mbs).values()) < 1e-4
+    front = s.model.axle("front").suspension
+    ratio = spring_motion_ratio(front)
+    assert 0.85 < ratio < 1.0  # a nearly vertical spring on the upright
+    sprung = sprung_axle_loads(s.model, s.scenario.gravity)[0] / 2.0
+    assert s.vehicle.car.preloads["FL"] == pytest.approx(sprung / ratio, rel=0.1)
+
+
+def test_every_body_starts_at_the_initial_speed_without_a_jolt():
+    """Straight at 80 km/h for 0.3 s: the lower arms (bodies of the template besides the
+    upright and wheel) start with the vehicle. Before the corners' links were part of the
+    car's bodies they started at rest: a 6.5 MN pivot force, 20 % wheel-load swings and
+    0.6 m/s lost."""
+    from vehdyn.simulation import open_scenario
+
+    res = open_scenario("sedan_straight_step_steer", [
+        "model=hmmwv", "solver.end_time=0.3", "driver.steering.amplitude=0"]).run()
+    fz = np.array([res[f"wheel_{c}.fz"].values for c in ("FL", "FR", "RL", "RR")])
+    # only drag and drive torque pitch the body a little
+    assert np.abs(fz / fz[:, :1] - 1.0).max() < 0.05
+    assert res["chassis.vx"].values[-1] == pytest.approx(80 / 3.6, rel=1e-3)
+    assert np.abs(res["lca_front_FL.fx"].values).max() < 2000.0
