@@ -113,3 +113,23 @@ def test_steering_ratio_is_that_of_the_geometry_and_near_20(params, rig):
     expected = 2.0 * angle / (mean_toe[1] - mean_toe[0])
     assert rig.steering_ratio(angle) == pytest.approx(expected, rel=1e-3)
     assert 18.0 < expected < 22.0  # a heavy vehicle's overall ratio (the model's ASSUMED pinion)
+
+
+@pytest.mark.parametrize("axle, corner", [("front", "FL"), ("rear", "RL")])
+def test_spring_motion_ratio_is_the_rigs_spring_travel_per_wheel_travel(params, rig, axle,
+                                                                        corner):
+    """The template's motion ratio (from the mechanism's velocities at design) against the
+    spring length the rig reads at +-1 mm of wheel travel (the contact point below the wheel
+    centre moves vertically with it)."""
+    import exudyn as exu
+
+    from vehdyn.components.suspension.double_wishbone import spring_motion_ratio
+
+    spring = rig.car.corners[corner].spring[0]
+    lengths = []
+    for dz in (-1e-3, 1e-3):
+        rig.solve(dz)
+        lengths.append(rig.mbs.GetObjectOutput(spring, exu.OutputVariableType.Distance))
+    measured = -(lengths[1] - lengths[0]) / 2e-3  # the spring shortens in bump
+    assert spring_motion_ratio(params.axle(axle).suspension) == pytest.approx(measured,
+                                                                              rel=1e-3)
