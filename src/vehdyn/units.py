@@ -16,6 +16,10 @@ from typing import Annotated
 import pint
 from pydantic import AfterValidator, BeforeValidator, Field
 
+STANDARD_GRAVITY = 9.80665
+"""standard acceleration of gravity (ISO 80000-3) [m/s^2]: for rigs without a scenario and
+for expressing accelerations in g"""
+
 _REGISTRY = pint.UnitRegistry()
 _REGISTRY.define("rpm = revolution / minute")
 
@@ -71,7 +75,10 @@ def to_si(value: object, kind: str) -> float:
     want = SI_UNITS[kind] or "dimensionless"
     if isinstance(q, int | float):
         return _finite(q)
-    if q.dimensionality != _dimensionality(kind):
+    if q.dimensionality != _dimensionality(kind) or _angle_power(q) not in (
+            0, ANGLE_POWERS.get(kind, 0)):
+        if kind == "dimensionless":
+            raise ValueError(f"{quote(value)} is not a plain number (expected no unit)")
         raise ValueError(f"{quote(value)} is not {_with_article(kind.replace('_', ' '))} "
                          f"(expected e.g. '{want}')")
     try:
@@ -173,6 +180,18 @@ def unit_factor(unit: str, kind: str | None = None) -> float:
     return float(q.to_base_units().magnitude)
 
 
+def fraction_of(unit: str, full_scale: str) -> float:
+    """How much of the quantity `full_scale` ('120 bar') one `unit` ('bar') is [-].
+
+    Raises:
+        ValueError: an unknown unit, or a full scale of another dimension
+    """
+    one, full = _unit(unit), parse_quantity(full_scale)
+    if isinstance(full, int | float) or one.dimensionality != full.dimensionality:
+        raise ValueError(f"full scale {quote(full_scale)} is not in units of {quote(unit)}")
+    return float((one / full).to("dimensionless").magnitude)
+
+
 def same_dimension(unit_a: str, unit_b: str) -> bool:
     """Whether two unit strings measure the same dimension; ValueError for an unknown unit."""
     return _unit(unit_a).dimensionality == _unit(unit_b).dimensionality
@@ -182,6 +201,22 @@ def quote(value: object, limit: int = 40) -> str:
     """repr of an input for an error message, shortened to about `limit` characters."""
     text = repr(value)
     return text if len(text) <= limit else f"{text[:limit - 12]}...({len(text)} chars)"
+
+
+ANGLE_POWERS = {"angle": 1, "angular_speed": 1, "torsional_stiffness": -1,
+                "torsional_damping": -1}
+"""the power of the angle in each kind's unit: pint takes angles as dimensionless, so '60 deg
+deg' would pass for an angle and '5 deg' for a ratio; a unit may also leave the angle out
+('17 kN*m' for '17 kN*m/rad')"""
+
+
+def _angle_power(q) -> int:
+    """The power of angle units (rad, deg, rev, ...) in a quantity's unit."""
+    power = 0
+    for name, exponent in q.unit_items():
+        _, root = _REGISTRY.get_root_units(name)
+        power += exponent * dict(_REGISTRY.Quantity(1.0, root).unit_items()).get("radian", 0)
+    return power
 
 
 def _with_article(noun: str) -> str:
