@@ -138,3 +138,15 @@ def test_every_body_starts_at_the_initial_speed_without_a_jolt():
     assert np.abs(fz / fz[:, :1] - 1.0).max() < 0.05
     assert res["chassis.vx"].values[-1] == pytest.approx(80 / 3.6, rel=1e-3)
     assert np.abs(res["lca_front_FL.fx"].values).max() < 2000.0
+
+
+def test_a_mechanism_that_cannot_move_is_reported_in_one_line():
+    """Both ball joints in one point: the upright cannot be placed by its links. The preload
+    guess used to raise (a singular velocity system: 'internal error'); now the static solve
+    reports the hardpoints."""
+    joint = "[0.00483, 0.78651, 0.35279]"  # the lower ball joint
+    res = CliRunner().invoke(app, ["info", "hmmwv", "--set",
+                                   f"model.axles.front.suspension.upper_ball_joint={joint}"])
+    assert res.exit_code == 1, res.output  # a solver failure, not an internal error (3)
+    lines = [line for line in res.output.splitlines() if line.strip()]
+    assert len(lines) == 1 and "hardpoints" in lines[0] and "internal error" not in lines[0]

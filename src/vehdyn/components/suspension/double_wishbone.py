@@ -204,7 +204,12 @@ class DoubleWishbone(IndependentSuspension):
                              wheel_load: float) -> float:
         # virtual work: the spring force times its length change equals the load times the
         # contact point's travel (the unsprung weights aside)
-        return wheel_load / max(spring_motion_ratio(params), 1e-3)
+        try:
+            with np.errstate(divide="ignore", invalid="ignore"):
+                ratio = spring_motion_ratio(params)
+        except np.linalg.LinAlgError:  # a mechanism that cannot move: the static solve says so
+            ratio = float("nan")
+        return wheel_load / ratio if np.isfinite(ratio) and ratio > 1e-3 else wheel_load
 
     def mount_channels(self, corner: Corner) -> list[MountChannel]:
         n, m = corner.name, corner.mounts
