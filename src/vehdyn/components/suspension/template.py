@@ -97,8 +97,9 @@ class Corner:
         points: the side's hardpoints in the design frame [m]
         bearing: the wheel bearing joint
         bodies: other bodies of the suspension that move with the corner and are neither
-          its carrier nor its wheel (e.g. the axle beam under steered knuckles; a body two
-          corners share may be listed by both)
+          its carrier nor its wheel (control arms; the axle beam under steered knuckles; a
+          body two corners share may be listed by both), for the initial state, body counts
+          and masses
     """
 
     name: str
