@@ -99,18 +99,21 @@ class MacPherson(IndependentSuspension):
                 MassPoint(wheel.mass, params.wheel_centre)]
 
     def mount_channels(self, corner: Corner) -> list[MountChannel]:
+        # in a run Exudyn gives a distance constraint's force + in tension and a joint's
+        # force as the force on its first body (here the carrier), in the joint frame (a
+        # static solve gives both with the other sign)
         n, m = corner.name, corner.mounts
         return [
             MountChannel(f"tie_rod_{n}.force", "N", f"tie rod {n} force, tension +",
-                         m["tie_rod"], OV.Force, None, -1.0),
+                         m["tie_rod"], OV.Force, None, 1.0),
             MountChannel(f"lca_front_{n}.force", "N", f"lower arm front link {n}, tension +",
-                         m["lca_front"], OV.Force, None, -1.0),
+                         m["lca_front"], OV.Force, None, 1.0),
             MountChannel(f"lca_rear_{n}.force", "N", f"lower arm rear link {n}, tension +",
-                         m["lca_rear"], OV.Force, None, -1.0),
-            MountChannel(f"top_mount_{n}.fy", "N",
-                         f"strut top mount {n} force across the strut (y)", m["top_mount"],
-                         OV.ForceLocal, 1, 1.0),
-            MountChannel(f"top_mount_{n}.fz", "N",
-                         f"strut top mount {n} force across the strut (z)", m["top_mount"],
-                         OV.ForceLocal, 2, 1.0),
+                         m["lca_rear"], OV.Force, None, 1.0),
+            MountChannel(f"top_mount_{n}.fy", "N", f"strut top mount {n} force on the car "
+                         "body across the strut (joint y)", m["top_mount"], OV.ForceLocal, 1,
+                         -1.0),
+            MountChannel(f"top_mount_{n}.fz", "N", f"strut top mount {n} force on the car "
+                         "body across the strut (joint z)", m["top_mount"], OV.ForceLocal, 2,
+                         -1.0),
         ]

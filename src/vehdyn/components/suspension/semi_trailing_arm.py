@@ -97,10 +97,11 @@ class SemiTrailingArm(IndependentSuspension):
         return wheel_load * lever
 
     def mount_channels(self, corner: Corner) -> list[MountChannel]:
+        # in a run a joint's force is the force on its first body, here the car body
         n, pivot = corner.name, corner.mounts["pivot"]
         out = [MountChannel(f"pivot_{n}.f{axis}", "N",
-                            f"trailing-arm pivot {n} force, joint {axis}", pivot,
-                            OV.ForceLocal, k, 1.0) for k, axis in enumerate("xyz")]
+                            f"trailing-arm pivot {n} force on the car body, joint {axis}",
+                            pivot, OV.ForceLocal, k, 1.0) for k, axis in enumerate("xyz")]
         out += [MountChannel(f"pivot_{n}.m{axis}", "N*m",
                              f"trailing-arm pivot {n} moment, joint {axis}", pivot,
                              OV.TorqueLocal, k + 1, 1.0) for k, axis in enumerate("yz")]
