@@ -3,7 +3,7 @@
 Measures (median of --runs):
   * the steady force law alone for 4 tyres (vehdyn.tire.tmeasy.steady_forces);
   * one full pre-step evaluation of 4 tyres on Exudyn wheels (contact geometry, slips, force
-    law, tread dynamics, writing loads and ODE1 data: TireSet.apply);
+    law, tread dynamics, committing the tread states: TireSet.apply);
   * 10 s of the single-tyre rig with 4 wheels at a 1 ms step (wall time of the dynamic solve),
     and the share of it spent in the pre-step Python evaluation.
 
@@ -49,11 +49,11 @@ def main() -> None:
 
 
 def _apply_cost(tire) -> float:
-    """Time one full pre-step evaluation (TireSet) of the 4 tyres on a built rig [us]."""
+    """Time one full pre-step evaluation (TireSet.apply) of the 4 tyres on a built rig [us]."""
     rig = build_rig(tire, LOADS, 20.0, SLIPS, ANGLES)
     q = rig.mbs.systemData.GetODE2Coordinates()
     v = rig.mbs.systemData.GetODE2Coordinates_t()
-    timer = timeit.Timer(lambda: rig.tires(rig.mbs, q, v))
+    timer = timeit.Timer(lambda: rig.tires.apply(rig.mbs, 0.0, q, v))
     n, _ = timer.autorange()
     return min(timer.repeat(5, n)) / n * 1e6
 

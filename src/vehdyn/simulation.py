@@ -156,6 +156,9 @@ class Simulation:
         result = self._result(rec.trimmed(), wall, error is None, loop.stop)
         if error is not None:
             t_fail = float(rec.time[-1]) if rec.count else 0.0
+            why = "interrupted" if error == INTERRUPTED else "the solver failed"
+            result.notes.append(f"the run ended at t = {t_fail:g} s of {s.solver.end_time:g} s "
+                                f"({why}): the KPIs are those of the partial run")
             if error == INTERRUPTED:
                 raise SimulationError("", t_fail, result, interrupted=True)
             raise SimulationError(f"{error}; likely cause: a step too large for the stiffest "

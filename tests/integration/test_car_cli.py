@@ -94,11 +94,15 @@ def test_a_run_ending_before_the_steering_step_keeps_its_result(tmp_path):
 
 def test_a_solver_failure_saves_the_partial_result_with_its_notes(tmp_path):
     out = tmp_path / "partial.nc"
-    res = runner.invoke(app, ["run", "sedan_steady_circle", "--set", "solver.step=0.1",
+    res = runner.invoke(app, ["run", "sedan_steady_circle", "--set", "solver.step=0.05",
                               "--out", str(out), "--quiet"])
     assert res.exit_code == 1 and res.exception is None or isinstance(res.exception,
                                                                        SystemExit)
     assert res.stderr.splitlines()[-1].startswith("error: solver failed at t = ")
     ds = xr.open_dataset(out)
     assert ds.attrs["complete"] == 0
-    assert ds.attrs["notes"].startswith("ISO 4138 understeer-gradient KPIs: the run sweeps")
+    t_end = float(ds["time"][-1])
+    assert 0.0 < t_end < 45.0
+    assert ds.attrs["notes"].splitlines()[-1] == (
+        f"the run ended at t = {t_end:g} s of 45 s (the solver failed): the KPIs are those of "
+        "the partial run")

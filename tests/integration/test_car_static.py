@@ -34,9 +34,10 @@ def test_dof_and_dae_residuals(sim):
     report = sim.dae()
     s = report.summary()
     # mechanical: body 6, two McPherson travels, rack, two trailing arms, four wheel spins (the
-    # steering wheel is held by the angle input); first-order states: 2 per tyre, engine 1
+    # steering wheel is held by the angle input); Exudyn's first-order state: the engine (the
+    # implicit tyres keep their 2 tread states each themselves)
     assert s["dof"] == 6 + 2 + 1 + 2 + 4
-    assert s["first_order_states"] == 4 * 2 + 1
+    assert s["first_order_states"] == 1
     assert s["redundant_constraints"] == 0
     # the run's tyre law at rest against the static vertical springs: 1e-6 of the weight
     assert s["residual_dynamics"] < 1e-5

@@ -45,27 +45,27 @@ def test_force_builds_up_like_the_analytic_first_order_model(sweep):
 
 
 @pytest.mark.slow
-def test_parked_wheel_on_a_10_percent_slope_does_not_creep():
+@pytest.mark.parametrize("coupling, step", [("implicit", 1e-3), ("implicit", 5e-3),
+                                            ("explicit", 1e-3)])
+def test_parked_wheel_on_a_10_percent_slope_does_not_creep(coupling, step):
     """Locked wheel (parking brake), standstill, the downhill weight component pushing: the
-    tread spring holds it; the remaining creep is vN c xe / f (0.03 mm/s here). The steady law
-    alone, a stiff viscous force at standstill, lets it slide away."""
+    tread spring holds it; the remaining creep is vN c xe / f (0.03 mm/s here)."""
     push = 3500.0 * np.sin(np.arctan(0.1))
-    held = run_rig(TIRE, 3500.0, 0.0, 0.0, 0.0, end_time=6.0, step=1e-3, spin="locked",
-                   push=push)
+    held = run_rig(TIRE, 3500.0, 0.0, 0.0, 0.0, end_time=6.0, step=step, spin="locked",
+                   push=push, coupling=coupling)
     x = held.x[:, 0] - held.x[0, 0]
     assert held.fx[-1, 0] == pytest.approx(-push, rel=1e-3)
     assert x[-1] < 3e-3  # tread deflection (1.25 mm) plus the start transient
     creep = (x[-1] - x[len(x) // 2]) / (held.time[-1] - held.time[len(x) // 2])
     assert creep < 1e-4  # < 0.1 mm/s
-    steady = run_rig(TIRE, 3500.0, 0.0, 0.0, 0.0, end_time=6.0, step=1e-3, spin="locked",
-                     push=push, dynamics=False)
-    assert steady.x[-1, 0] - steady.x[0, 0] > 20 * x[-1]
 
 
 @pytest.mark.slow
 def test_rig_converges_with_step_size():
-    a = run_rig(TIRE, 3500.0, 20.0, 0.05, np.radians(3.0), end_time=0.3, step=1e-3)
-    b = run_rig(TIRE, 3500.0, 20.0, 0.05, np.radians(3.0), end_time=0.3, step=5e-4)
+    a = run_rig(TIRE, 3500.0, 20.0, 0.05, np.radians(3.0), end_time=0.3, step=1e-3,
+                coupling="explicit")
+    b = run_rig(TIRE, 3500.0, 20.0, 0.05, np.radians(3.0), end_time=0.3, step=5e-4,
+                coupling="explicit")
     # the transient at common times: within 1.5 % of the final force (the tread force reaches
     # the wheel one step late, a first-order error of the explicit coupling); the end agrees
     fy_b = np.interp(a.time, b.time, b.fy[:, 0])
@@ -74,23 +74,42 @@ def test_rig_converges_with_step_size():
 
 
 @pytest.mark.slow
-def test_explicit_coupling_matches_the_implicit_evaluation():
-    """The issue's condition for an explicit coupling: on a test manoeuvre (slip step from an
-    undeformed tread, combined slip, 20 m/s) the tyre forces with loads set once per step stay
-    within 1 % of the implicit evaluation (loads iterated to the end of each step)."""
+def test_implicit_coupling_converges_at_second_order():
+    """The implicit coupling (tread lag exact over the step, forces inside Newton): the slip
+    step's transient at 5 ms within 0.2 % of the final force of the run at 1 ms, and five
+    times closer to the 0.25 ms run than the explicit coupling at 1 ms is."""
     args = (TIRE, 3500.0, 20.0, 0.05, np.radians(3.0))
-    explicit = run_rig(*args, end_time=0.3, step=1e-3)
-    implicit = run_rig(*args, end_time=0.3, step=1e-3, implicit=True)
+    fine = run_rig(*args, end_time=0.3, step=2.5e-4)
+    coarse = run_rig(*args, end_time=0.3, step=5e-3)
+    explicit = run_rig(*args, end_time=0.3, step=1e-3, coupling="explicit")
+
+    def error(run):
+        return np.max(np.abs(run.fy[:, 0] - np.interp(run.time, fine.time, fine.fy[:, 0])))
+    assert error(coarse) < 0.002 * abs(fine.fy[-1, 0])
+    assert 5.0 * error(coarse) < error(explicit)
+
+
+@pytest.mark.slow
+def test_explicit_and_implicit_coupling_are_the_same_tyre():
+    """On a slip step from an undeformed tread (combined slip, 20 m/s) the two couplings
+    settle on the same forces; in the transient the explicit one (loads held over the 1 ms
+    step) lags the implicit one at 5 ms by less than 2 % of the final force."""
+    args = (TIRE, 3500.0, 20.0, 0.05, np.radians(3.0))
+    explicit = run_rig(*args, end_time=0.3, step=1e-3, coupling="explicit")
+    implicit = run_rig(*args, end_time=0.3, step=5e-3)
     for name in ("fx", "fy"):
-        a, b = getattr(explicit, name)[:, 0], getattr(implicit, name)[:, 0]
-        assert np.max(np.abs(a - b)) < 0.01 * abs(b[-1]), name
+        # at the implicit run's times (every fifth explicit sample)
+        a = np.interp(implicit.time, explicit.time, getattr(explicit, name)[:, 0])
+        b = getattr(implicit, name)[:, 0]
+        assert a[-1] == pytest.approx(b[-1], rel=1e-5), name
+        assert np.max(np.abs(a - b)) < 0.02 * abs(b[-1]), name
 
 
 @pytest.mark.parametrize("speed", [20.0, 1.0])
 def test_free_wheel_rolls_against_its_rolling_resistance(speed):
     """A freely spinning wheel released with 10 % slip settles where the tyre's longitudinal
     force balances the rolling resistance torque about the axle: Fx rS = -fR Fz rS, so
-    Fx = -fR Fz; stable with the explicit coupling at 1 ms down to walking speed."""
+    Fx = -fR Fz; stable at 1 ms down to walking speed."""
     r = run_rig(TIRE, 3500.0, speed, 0.1, 0.0, end_time=2.0, step=1e-3, spin="free")
     assert r.fx[-1, 0] == pytest.approx(-TIRE.rolling_resistance * 3500.0, rel=0.02)
     assert abs(r.sx[-1, 0]) < 1e-3

@@ -59,9 +59,10 @@ def test_dof_counts_and_dae_residuals():
     s = sim.dae().summary()
     # body 6; each beam heave and roll (6 - 4 links) = 3 x 2; the knuckles 2 kingpins - tie rod
     # - drag link = 0 beyond the rack 1; six wheel spins (the steering wheel is held by the
-    # angle input); first-order states: 2 per tyre, engine 1
+    # angle input); Exudyn's first-order state: the engine (the implicit tyres keep their
+    # tread states themselves)
     assert s["dof"] == 6 + 3 * 2 + 1 + 6
-    assert s["first_order_states"] == 6 * 2 + 1
+    assert s["first_order_states"] == 1
     assert s["redundant_constraints"] == 0
     assert s["residual_dynamics"] < 1e-6
     assert s["residual_constraints"] < 1e-8

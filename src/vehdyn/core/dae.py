@@ -38,7 +38,8 @@ class DaeReport:
     """||B h' - gamma|| / (||B|| ||h'|| + ||gamma||), h' from eq. (7)"""
     rank: int
     first_order_states: int = 0
-    """ODE1 coordinates besides the DAE (e.g. tyre tread states), not in n or DOF"""
+    """Exudyn's ODE1 coordinates besides the DAE, not in n or DOF (the engine lag; the tyre
+    tread states with solver.coupling = 'explicit', else the tyre element's own states)"""
 
     @property
     def n(self) -> int:

@@ -95,6 +95,10 @@ class SolverParameters(Strict):
     """spacing of the recorded channels [s]"""
     stop: StopCondition | None = None
     """end the run once the vehicle has stood still; end_time is then the time limit"""
+    coupling: Literal["implicit", "explicit"] = "implicit"
+    """how force elements computed by vehdyn (the tyres) enter Exudyn's step: 'implicit'
+    evaluates them at every Newton iteration (accurate at 4-5 ms steps), 'explicit' once at
+    the start of each step (the reference; needs about 1 ms)"""
 
     @model_validator(mode="after")
     def _sizes(self):

@@ -197,6 +197,18 @@ class LaidOutRoad:
             slope = slope + np.where(inside, ds, 0.0)
         return z, slope
 
+    def tables(self) -> tuple[np.ndarray, np.ndarray, float]:
+        """The road as arrays for compiled contact code (tire.compiled): obstacle rows
+        (shape code, x, height, rise, top, fall, length, y_min, y_max), friction-zone rows
+        (mu, x_min, x_max, y_min, y_max) in their order, and the base friction."""
+        codes = {"step": 0, "ramp": 1, "trapezoid": 2, "cosine": 3}
+        obstacles = np.array([[codes[o.shape], o.x, o.height, o.rise_length, o.top_length,
+                               o.fall_length, o.length, o.y_min, o.y_max]
+                              for o in self.spec.obstacles], float).reshape(-1, 9)
+        zones = np.array([[z.mu, z.x_min, z.x_max, z.y_min, z.y_max]
+                          for z in self.spec.friction], float).reshape(-1, 5)
+        return obstacles, zones, float(self.spec.mu)
+
     def profile_under(self, y: float) -> GroundProfile:
         """The ground polyline along x at lateral position y [m] (for disc contact)."""
         mine = sorted((o for o in self.spec.obstacles if o.covers(y)), key=lambda o: o.x)

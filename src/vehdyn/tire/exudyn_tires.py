@@ -1,15 +1,22 @@
-"""TMeasy tyres as a force element on Exudyn wheel bodies (all tyres in one pre-step call).
+"""TMeasy tyres as a force element on Exudyn wheel bodies, coupled to the integrator in one of
+two ways (`solver.coupling`):
 
-Per wheel: a global force load at the wheel centre and a torque load (the contact force acts at
-the contact point, so its moment about the centre goes into the torque together with Mz and the
-rolling resistance); the vertical tyre stiffness and damping are linearised implicitly with
-core.ground_springs (the wheel-hop mode would otherwise limit the step); the tread deflections
-xe, ye of the first-order dynamics (tire.dynamics) are Exudyn ODE1 coordinates of one
-ObjectGenericODE1: d(xe)/dt = a xe + b with a = -1/tau and b frozen over the step, so Exudyn
-integrates them; the tread forces c xe + d dxe/dt reach the wheel as loads set at the start of
-each step (explicit coupling). ``post_newton`` turns this into an implicit evaluation (loads at
-the end of the step, iterated to convergence) for comparison.
+- **implicit** (default): one ObjectGenericODE2 on all wheel nodes whose force function is the
+  compiled tyre chain (tire.compiled), so Exudyn evaluates the tyres at every Newton iteration
+  and the step ends with the forces of its end state; its Jacobian function gives Newton the
+  tyres' tangent (finite differences in compiled code, Lie-group increments). The tread
+  deflections xe, ye are the element's own states: inside a step they follow the exact
+  solution of their linear first-order lag d(e)/dt = a e + b over the step (first-order hold
+  of a and b between the step's start and the iterate: second order, and accurate at steps
+  near the tread time constant); they are committed at the start of the next step from the
+  converged state.
+- **explicit** (the reference it replaced): the tyres are evaluated once at the start of each
+  step and their forces held over it as loads; the vertical tyre stiffness and damping are
+  linearised implicitly with core.ground_springs; the tread deflections are Exudyn ODE1
+  coordinates of one ObjectGenericODE1 with a and b frozen over the step. First order: the
+  step must stay near 1 ms.
 
+For a static solve both are vertical springs only (core.ground_springs along the road normal).
 Wheel bodies must use Lie-group rotation-vector nodes (core.assembly) with an unrotated
 reference; the spin axis is given in the body frame. Units: SI.
 """
@@ -26,19 +33,23 @@ from exudyn.itemInterface import (
     MarkerBodyRigid,
     NodeGenericODE1,
     ObjectGenericODE1,
+    ObjectGenericODE2,
+    VObjectGenericODE2,
 )
 
 from ..core.assembly import Body
 from ..core.ground_springs import GroundSprings
 from ..core.vectors import rotate
-from ..road.surface import Road
-from . import scalar
+from ..road.layout import LaidOutRoad
+from . import compiled as C
 from .contact import contact_state
 from .dynamics import tread_rates
 from .params import TireParameters
 from .stacked import StackedTires
 from .tmeasy import Combination
 from .wheel_loads import force_and_torque, steady_tire
+
+Coupling = Literal["implicit", "explicit"]
 
 
 class TireOutputs(NamedTuple):
@@ -55,9 +66,10 @@ class TireOutputs(NamedTuple):
     ye: np.ndarray
 
 
-class _Evaluation(NamedTuple):
+class Evaluation(NamedTuple):
     """One evaluation of n tyres: global force and torque on each wheel (n, 3), road normals,
-    contact-frame forces and slips, contact-point velocities, tread ODE coefficients (2n)."""
+    contact-frame forces and slips, contact-point velocities, tread ODE coefficients and the
+    tread deflections used (n,)."""
 
     force: np.ndarray
     torque: np.ndarray
@@ -70,12 +82,38 @@ class _Evaluation(NamedTuple):
     sy: np.ndarray
     vx: np.ndarray
     vy: np.ndarray
-    a: np.ndarray
-    b: np.ndarray
+    a_x: np.ndarray
+    a_y: np.ndarray
+    b_x: np.ndarray
+    b_y: np.ndarray
+    xe: np.ndarray
+    ye: np.ndarray
+
+    @classmethod
+    def of_rows(cls, out: np.ndarray) -> Evaluation:
+        """From compiled OUT rows (n, OUT_SIZE)."""
+        return cls(out[:, C.FORCE:C.FORCE + 3].copy(), out[:, C.TORQUE:C.TORQUE + 3].copy(),
+                   out[:, C.NORMAL:C.NORMAL + 3].copy(),
+                   *(out[:, c].copy() for c in (C.FZ, C.FX, C.FY, C.MZ, C.SX, C.SY, C.VX, C.VY,
+                                                C.A_X, C.A_Y, C.B_X, C.B_Y, C.XE, C.YE)))
+
+    @property
+    def outputs(self) -> TireOutputs:
+        return TireOutputs(self.fx, self.fy, self.fz, self.mz, self.sx, self.sy, self.xe,
+                           self.ye)
+
+
+def tire_set(mbs, ground: int, wheels: list[Body], spin_axis,
+             tire: TireParameters | list[TireParameters], road: LaidOutRoad,
+             coupling: Coupling = "implicit", dynamics: bool = True,
+             combination: Combination = "normalized") -> TireSet:
+    """The tyres of `wheels` with the chosen coupling (see the module and TireSet)."""
+    cls = ImplicitTires if coupling == "implicit" else ExplicitTires
+    return cls(mbs, ground, wheels, spin_axis, tire, road, dynamics, combination)
 
 
 class TireSet:
-    """TMeasy tyres on wheel bodies.
+    """TMeasy tyres on wheel bodies: what both couplings share.
 
     Args:
         mbs: Exudyn MainSystem (before Assemble)
@@ -83,56 +121,45 @@ class TireSet:
         wheels: wheel bodies, node at the wheel centre
         spin_axis: spin axis in the wheel body frame (e.g. (0, 1, 0))
         tire: tyre parameters, one set for all wheels or a list with one per wheel
-        road: road surface
+        road: the road (road.layout: its tables go to the compiled chain)
         dynamics: True for the first-order tread dynamics, False for the steady law
         combination: 'normalized' (Rill) or 'simple'
-        evaluation: 'scalar' (floats per wheel, fast for a few wheels) or 'numpy' (the
-            vectorised reference); both give the same loads
     """
 
+    coupling: Coupling
+
     def __init__(self, mbs, ground: int, wheels: list[Body], spin_axis,
-                 tire: TireParameters | list[TireParameters], road: Road, dynamics: bool = True,
-                 combination: Combination = "normalized",
-                 evaluation: Literal["scalar", "numpy"] = "scalar"):
+                 tire: TireParameters | list[TireParameters], road: LaidOutRoad,
+                 dynamics: bool = True, combination: Combination = "normalized"):
         tires = list(tire) if isinstance(tire, list | tuple) else [tire] * len(wheels)
-        self._laws = [scalar.WheelLaw.of(t) for t in tires]
-        self.evaluation = evaluation
-        if isinstance(tire, list | tuple):
-            tire = StackedTires.of(tires)
-        self.wheels, self.tire, self.road = wheels, tire, road
-        self.law, self.tread = tire.law(), tire.tread()
+        self.laws = np.array([C.pack_law(t) for t in tires])
+        self.tire = StackedTires.of(tires) if isinstance(tire, list | tuple) else tire
+        self.wheels, self.road = wheels, road
+        self.obstacles, self.zones, self.mu_base = road.tables()
+        self.law, self.tread = self.tire.law(), self.tire.tread()
         self.dynamics, self.combination = dynamics, combination
+        self.flags = (C.DYNAMICS if dynamics else 0) | (C.SIMPLE if combination == "simple"
+                                                        else 0)
         self.axis_local = np.asarray(spin_axis, float) / np.linalg.norm(spin_axis)
         n = len(wheels)
-        self.force_loads = [mbs.AddLoad(LoadForceVector(markerNumber=mbs.AddMarker(
-            MarkerBodyPosition(bodyNumber=w.body)), loadVector=[0.0, 0.0, 0.0])) for w in wheels]
-        self.torque_loads = [mbs.AddLoad(LoadTorqueVector(markerNumber=mbs.AddMarker(
-            MarkerBodyRigid(bodyNumber=w.body)), loadVector=[0.0, 0.0, 0.0])) for w in wheels]
-        self.springs = GroundSprings(mbs, ground, [w.body for w in wheels],
-                                     [w.position for w in wheels])
-        self.tread_node = mbs.AddNode(NodeGenericODE1(
-            referenceCoordinates=[0.0] * 2 * n, initialCoordinates=[0.0] * 2 * n,
-            numberOfODE1Coordinates=2 * n))
-        self.tread_object = mbs.AddObject(ObjectGenericODE1(
-            nodeNumbers=[self.tread_node], systemMatrix=np.zeros((2 * n, 2 * n)),
-            rhsVector=[0.0] * 2 * n))
-        self._cz = np.broadcast_to(np.asarray(tire.vertical_stiffness, float), (n,))[:, None, None]
-        self._dz = np.broadcast_to(np.asarray(tire.vertical_damping, float), (n,))[:, None, None]
+        self._ref = np.array([w.position for w in wheels], float)
+        self.springs = GroundSprings(mbs, ground, [w.body for w in wheels], self._ref)
+        self._cz = self.laws[:, C.CZ, None, None]
+        self._dz = self.laws[:, C.DZ, None, None]
+        self._rows = np.zeros((n, C.OUT_SIZE))
+        self._no_torque = np.zeros((n, 3))
+        self.last: Evaluation | None = None
         self.outputs: TireOutputs | None = None
-        self._idx = None
+        self._idx = np.zeros(n, np.int64)
 
     @property
     def unloaded_radii(self) -> np.ndarray:
         """Unloaded radius r0 of each wheel's tyre [m]."""
-        return np.broadcast_to(np.asarray(self.tire.unloaded_radius, float),
-                               (len(self.wheels),)).copy()
+        return self.laws[:, C.R0].copy()
 
     def bind(self, mbs) -> None:
-        """Read coordinate indices (after Assemble) and switch the vertical springs on."""
-        self._idx = np.array([mbs.GetNodeODE2Index(w.node) for w in self.wheels])
-        self._tread_idx = int(mbs.GetNodeODE1Index(self.tread_node))
-        self._ref = np.array([w.position for w in self.wheels])
-        self.springs.set_active(mbs, True)
+        """Read coordinate indices (after Assemble)."""
+        self._idx = np.array([mbs.GetNodeODE2Index(w.node) for w in self.wheels], np.int64)
 
     def wheel_kinematics(self, q, v):
         """Centres, spin axes, velocities and angular velocities (n, 3) in global axes."""
@@ -148,32 +175,188 @@ class TireSet:
 
     def set_static(self, mbs) -> None:
         """Tyres as vertical springs only, for a static solve: the native springs carry the
-        radial stiffness along the road normal with the unloaded wheel centre as offset, the
-        loads are zero and the tread states relax to zero (a well-posed static ODE1 part)."""
+        radial stiffness along the road normal with the unloaded wheel centre as offset."""
         p = self._ref
         n = self.road.normal(p[:, 0], p[:, 1])
         free = np.column_stack([p[:, 0], p[:, 1], self.road.height(p[:, 0], p[:, 1])]) \
-            + n * np.broadcast_to(np.asarray(self.tire.unloaded_radius, float), (len(p),))[:, None]
+            + n * self.laws[:, C.R0, None]
         nn = np.einsum("ni,nj->nij", n, n)
+        self.springs.set_active(mbs, True)
         self.springs.invalidate()
         self.springs.update(mbs, self._cz * nn, 0.0 * nn, free)
+
+    def set_dynamic(self, mbs) -> None:
+        """Back from a static solve: a run starts (tread deflections at zero)."""
+        raise NotImplementedError
+
+    def apply(self, mbs, time: float, q, v, wheel_torque=None, kinematics=None) -> None:
+        """The tyres at the state (q, v) at `time` [s], the start of a step: outputs, and
+        what the step needs; wheel_torque: further torque on each wheel (n, 3) [N*m] held
+        over the step (drive, brake); kinematics: wheel_kinematics(q, v) if computed."""
+        raise NotImplementedError
+
+    def evaluate(self, q, v, tread: np.ndarray, h: float, advance: bool,
+                 wheel_torque=None) -> Evaluation:
+        """The compiled chain at the system state (q, v): tread rows (n, TREAD_SIZE) at the
+        start of the step, h [s] since then (advance: lag the deflections over h)."""
+        extra = self._no_torque if wheel_torque is None else np.asarray(wheel_torque, float)
+        C.evaluate(np.asarray(q, float), np.asarray(v, float), self._idx, self._ref,
+                   self.axis_local, self.laws, self.obstacles, self.zones, self.mu_base, tread,
+                   h, self.flags | (C.LAG if advance else 0), extra, self._rows)
+        return Evaluation.of_rows(self._rows)
+
+    def evaluate_numpy(self, kinematics, xe, ye, wheel_torque=None) -> Evaluation:
+        """The vectorised chain (tire.contact, wheel_loads, dynamics: the reference) at
+        wheel_kinematics and given tread deflections [m]."""
+        pos, axis, vel, omega = kinematics
+        t = self.tire
+        st = contact_state(pos, axis, vel, omega, t.unloaded_radius, self.road)
+        fz, s, f = steady_tire(st, t, self.law, self.combination)
+        n = len(pos)
+        a_x = a_y = b_x = b_y = np.zeros(n)
+        if self.dynamics:
+            # camber enters as a third of its slip on the lateral side (Rill); for frozen
+            # inputs the rates are linear in the deflection: d(xe)/dt = a xe + b, a = -1/tau
+            r = tread_rates(xe, ye, st.vx - st.dynamic_radius * st.spin,
+                            st.vy - s.camber * s.v_star / 3.0, s.v_star, f.secant_x,
+                            f.secant_y, self.tread)
+            fx, fy = r.fx, r.fy
+            a_x, a_y = -1.0 / r.tau_x, -1.0 / r.tau_y
+            b_x, b_y = r.dxe + xe / r.tau_x, r.dye + ye / r.tau_y
+        else:
+            fx, fy = f.fx, f.fy
+        mz = -f.trail * fy + (f.mz + f.trail * f.fy)  # trail torque of the tread force + bore
+        force, torque = force_and_torque(st, pos, axis, fx, fy, fz, mz, f.my)
+        if wheel_torque is not None:
+            torque = torque + wheel_torque
+        return Evaluation(force, torque, st.normal, fz, fx, fy, mz, s.sx, s.sy, st.vx, st.vy,
+                          a_x, a_y, b_x, b_y, np.asarray(xe, float), np.asarray(ye, float))
+
+    def _keep(self, ev: Evaluation) -> None:
+        self.last, self.outputs = ev, ev.outputs
+
+
+class ImplicitTires(TireSet):
+    """The tyres inside Exudyn's Newton iterations (one ObjectGenericODE2, see the module)."""
+
+    coupling: Coupling = "implicit"
+
+    def __init__(self, mbs, ground, wheels, spin_axis, tire, road, dynamics=True,
+                 combination="normalized"):
+        super().__init__(mbs, ground, wheels, spin_axis, tire, road, dynamics, combination)
+        n = len(wheels)
+        self.tread_rows = np.zeros((n, C.TREAD_SIZE))
+        """per wheel xe, ye [m] and a [1/s], b [m/s] of the tread lag at tread_time"""
+        self.tread_time: float | None = None
+        self.wheel_torque = np.zeros((n, 3))
+        self.active = False
+        self._scratch = np.zeros((n, C.OUT_SIZE))
+        self.object = mbs.AddObject(ObjectGenericODE2(
+            nodeNumbers=[w.node for w in wheels], massMatrix=np.zeros((6 * n, 6 * n)),
+            forceUserFunction=self._force, jacobianUserFunction=self._jacobian,
+            visualization=VObjectGenericODE2(show=False)))
+
+    def _args(self, t: float):
+        h = t - self.tread_time if self.tread_time is not None else 0.0
+        return (self._ref, self.axis_local, self.laws, self.obstacles, self.zones,
+                self.mu_base, self.tread_rows, h, self.flags | C.LAG, self.wheel_torque)
+
+    def _force(self, mbs, t, item, q, q_t):
+        """Exudyn's force function: the generalized tyre forces at the iterate (q, q_t)."""
+        if not self.active:
+            return np.zeros(6 * len(self.wheels))
+        return C.generalized_forces(np.asarray(q), np.asarray(q_t), *self._args(t),
+                                    self._scratch)
+
+    def _jacobian(self, mbs, t, item, q, q_t, factor_q, factor_v):
+        """Exudyn's Jacobian function: factor_q d(-f)/dq + factor_v d(-f)/dq_t."""
+        if not self.active:
+            return np.zeros((6 * len(self.wheels), 6 * len(self.wheels)))
+        return C.jacobian(np.asarray(q), np.asarray(q_t), *self._args(t), factor_q, factor_v)
+
+    def set_static(self, mbs) -> None:
+        self.active = False
+        super().set_static(mbs)
+
+    def set_dynamic(self, mbs) -> None:
+        self.springs.set_active(mbs, False)
+        self.active = True
+        self.tread_rows[:] = 0.0
+        self.tread_time = None
+
+    def apply(self, mbs, time, q, v, wheel_torque=None, kinematics=None) -> None:
+        """Commit the tread over the step that ended at `time` (from the converged state),
+        hold wheel_torque over the next."""
+        first = self.tread_time is None or time <= self.tread_time
+        h = 0.0 if first else time - self.tread_time
+        ev = self.evaluate(q, v, self.tread_rows, h, not first, wheel_torque)
+        rows = self.tread_rows
+        rows[:, C.T_XE], rows[:, C.T_YE] = ev.xe, ev.ye
+        rows[:, C.T_AX], rows[:, C.T_AY] = ev.a_x, ev.a_y
+        rows[:, C.T_BX], rows[:, C.T_BY] = ev.b_x, ev.b_y
+        self.tread_time = time
+        self.wheel_torque = self._no_torque if wheel_torque is None else \
+            np.asarray(wheel_torque, float)
+        self._keep(ev)
+
+
+class ExplicitTires(TireSet):
+    """The tyres evaluated once per step and held as loads (see the module).
+
+    evaluation: 'compiled' (tire.compiled) or 'numpy' (the vectorised reference); both give
+    the same loads.
+    """
+
+    coupling: Coupling = "explicit"
+
+    def __init__(self, mbs, ground, wheels, spin_axis, tire, road, dynamics=True,
+                 combination="normalized",
+                 evaluation: Literal["compiled", "numpy"] = "compiled"):
+        super().__init__(mbs, ground, wheels, spin_axis, tire, road, dynamics, combination)
+        self.evaluation = evaluation
+        n = len(wheels)
+        self.force_loads = [mbs.AddLoad(LoadForceVector(markerNumber=mbs.AddMarker(
+            MarkerBodyPosition(bodyNumber=w.body)), loadVector=[0.0, 0.0, 0.0])) for w in wheels]
+        self.torque_loads = [mbs.AddLoad(LoadTorqueVector(markerNumber=mbs.AddMarker(
+            MarkerBodyRigid(bodyNumber=w.body)), loadVector=[0.0, 0.0, 0.0])) for w in wheels]
+        self.tread_node = mbs.AddNode(NodeGenericODE1(
+            referenceCoordinates=[0.0] * 2 * n, initialCoordinates=[0.0] * 2 * n,
+            numberOfODE1Coordinates=2 * n))
+        self.tread_object = mbs.AddObject(ObjectGenericODE1(
+            nodeNumbers=[self.tread_node], systemMatrix=np.zeros((2 * n, 2 * n)),
+            rhsVector=[0.0] * 2 * n))
+        self._tread_rows = np.zeros((n, C.TREAD_SIZE))
+        self._tread_idx = 0
+
+    def bind(self, mbs) -> None:
+        super().bind(mbs)
+        self._tread_idx = int(mbs.GetNodeODE1Index(self.tread_node))
+        self.springs.set_active(mbs, True)
+
+    def set_static(self, mbs) -> None:
+        super().set_static(mbs)
         for load in self.force_loads + self.torque_loads:
             mbs.SetLoadParameter(load, "loadVector", [0.0, 0.0, 0.0])
-        k = 2 * len(self.wheels)
+        k = 2 * len(self.wheels)  # the tread states relax to zero: a well-posed static ODE1
         mbs.SetObjectParameter(self.tread_object, "systemMatrix", -np.eye(k))
         mbs.SetObjectParameter(self.tread_object, "rhsVector", [0.0] * k)
 
-    def apply(self, mbs, q, v, tread, wheel_torque=None, kinematics=None) -> None:
-        """Evaluate all tyres at the state (q, v, tread states) and write loads and ODE1 data.
+    def set_dynamic(self, mbs) -> None:
+        self.springs.invalidate()  # the run writes its own tyre springs
 
-        wheel_torque: further torque on each wheel (n, 3) [N*m], e.g. drive and brake, written
-        into the same load vectors; kinematics: wheel_kinematics(q, v) if already computed.
-        """
+    def tread_states(self, ode1: np.ndarray) -> np.ndarray:
+        """Tread deflections (xe, ye interleaved) [m] out of the system's ODE1 vector."""
+        return ode1[self._tread_idx:self._tread_idx + 2 * len(self.wheels)]
+
+    def apply(self, mbs, time, q, v, wheel_torque=None, kinematics=None) -> None:
+        """Evaluate at the step's start and write loads and the step's tread ODE."""
+        tread = self.tread_states(mbs.systemData.GetODE1Coordinates())
         kin = kinematics or self.wheel_kinematics(q, v)
-        if self.evaluation == "scalar":
-            ev = self._evaluate_scalar(kin, tread, wheel_torque)
+        if self.evaluation == "compiled":
+            self._tread_rows[:, C.T_XE], self._tread_rows[:, C.T_YE] = tread[0::2], tread[1::2]
+            ev = self.evaluate(q, v, self._tread_rows, 0.0, False, wheel_torque)
         else:
-            ev = self._evaluate_numpy(kin, tread, wheel_torque)
+            ev = self.evaluate_numpy(kin, tread[0::2], tread[1::2], wheel_torque)
         pos, vel = kin[0], kin[2]
         on = (ev.fz > 0.0)[:, None, None]
         nn = np.einsum("ni,nj->nij", ev.normal, ev.normal) * on
@@ -184,83 +367,8 @@ class TireSet:
         for load, value in zip(self.torque_loads, ev.torque.tolist(), strict=True):
             mbs.SetLoadParameter(load, "loadVector", value)
         if self.dynamics:  # the step's linear tread ODE d(e)/dt = a e + b to Exudyn
-            mbs.SetObjectParameter(self.tread_object, "systemMatrix", np.diag(ev.a))
-            mbs.SetObjectParameter(self.tread_object, "rhsVector", ev.b.tolist())
-        self.outputs = TireOutputs(ev.fx, ev.fy, ev.fz, ev.mz, ev.sx, ev.sy, tread[0::2],
-                                   tread[1::2])
-        self.last = ev
-        self.applied = np.concatenate([total, ev.torque], axis=1)
-
-    def _evaluate_numpy(self, kin, tread, wheel_torque) -> _Evaluation:
-        """The vectorised chain: tire.contact, wheel_loads, dynamics (the reference)."""
-        pos, axis, vel, omega = kin
-        t = self.tire
-        st = contact_state(pos, axis, vel, omega, t.unloaded_radius, self.road)
-        fz, s, f = steady_tire(st, t, self.law, self.combination)
-        xe, ye = tread[0::2], tread[1::2]
-        a = b = np.zeros(2 * len(xe))
-        if self.dynamics:
-            # camber enters as a third of its slip on the lateral side (Rill); for frozen
-            # inputs the rates are linear in the deflection: d(xe)/dt = a xe + b, a = -1/tau
-            r = tread_rates(xe, ye, st.vx - st.dynamic_radius * st.spin,
-                            st.vy - s.camber * s.v_star / 3.0, s.v_star, f.secant_x,
-                            f.secant_y, self.tread)
-            fx, fy = r.fx, r.fy
-            a, b = np.empty(2 * len(xe)), np.empty(2 * len(xe))
-            a[0::2], a[1::2] = -1.0 / r.tau_x, -1.0 / r.tau_y
-            b[0::2], b[1::2] = r.dxe + xe / r.tau_x, r.dye + ye / r.tau_y
-        else:
-            fx, fy = f.fx, f.fy
-        mz = -f.trail * fy + (f.mz + f.trail * f.fy)  # trail torque of the tread force + bore
-        force, torque = force_and_torque(st, pos, axis, fx, fy, fz, mz, f.my)
-        if wheel_torque is not None:
-            torque = torque + wheel_torque
-        return _Evaluation(force, torque, st.normal, fz, fx, fy, mz, s.sx, s.sy, st.vx, st.vy,
-                           a, b)
-
-    def _evaluate_scalar(self, kin, tread, wheel_torque) -> _Evaluation:
-        """The same chain in floats per wheel (tire.scalar): about ten times less overhead."""
-        pos, axis, vel, omega = (x.tolist() for x in kin)
-        probes = [scalar.contact_probe(law, p, e) for law, p, e in zip(self._laws, pos, axis,
-                                                                       strict=True)]
-        px, py = np.array(probes).T
-        heights = self.road.height(px, py).tolist()
-        normals = np.atleast_2d(self.road.normal(px, py)).tolist()
-        road = self.road
-
-        def mu_of(x, y):
-            return float(road.mu(x, y))
-
-        e = tread.tolist()
-        extra = wheel_torque.tolist() if wheel_torque is not None else [(0.0, 0.0, 0.0)] * len(pos)
-        rows = [scalar.wheel(law, pos[k], axis[k], vel[k], omega[k], probes[k], heights[k],
-                             tuple(normals[k]), mu_of, e[2 * k], e[2 * k + 1], self.dynamics,
-                             self.combination == "simple", extra[k])
-                for k, law in enumerate(self._laws)]
-        col = {name: np.array(values, float)
-               for name, values in zip(scalar.WheelResult._fields, zip(*rows, strict=True),
-                                       strict=True)}
-        a, b = np.empty(2 * len(rows)), np.empty(2 * len(rows))
-        a[0::2], a[1::2], b[0::2], b[1::2] = col["a_x"], col["a_y"], col["b_x"], col["b_y"]
-        return _Evaluation(force=col["force"], torque=col["torque"], normal=col["normal"],
-                           fz=col["fz"], fx=col["fx"], fy=col["fy"], mz=col["mz"],
-                           sx=col["sx"], sy=col["sy"], vx=col["vx"], vy=col["vy"], a=a, b=b)
-
-    def __call__(self, mbs, q, v) -> None:
-        """Pre-step use: evaluate at the system's current state."""
-        self.apply(mbs, q, v, self.tread_states(mbs.systemData.GetODE1Coordinates()))
-
-    def tread_states(self, ode1: np.ndarray) -> np.ndarray:
-        """Tread deflections (xe, ye interleaved) [m] out of the system's ODE1 vector."""
-        return ode1[self._tread_idx:self._tread_idx + 2 * len(self.wheels)]
-
-    def post_newton(self, mbs, t: float) -> list[float]:
-        """Implicit evaluation (Exudyn post-Newton user function): re-evaluate the tyres at the
-        state the step has reached and ask Exudyn to repeat the step until the loads no longer
-        change (its discontinuous iteration), i.e. loads at the end of the step, as a
-        per-iteration evaluation would give. Returns [relative change, no step change]."""
-        before = self.applied.copy()
-        q, v = mbs.systemData.GetODE2Coordinates(), mbs.systemData.GetODE2Coordinates_t()
-        self.apply(mbs, q, v, self.tread_states(mbs.systemData.GetODE1Coordinates()))
-        scale = max(float(np.abs(self.applied).max()), 1.0)
-        return [float(np.abs(self.applied - before).max()) / scale, -1.0]
+            a = np.column_stack([ev.a_x, ev.a_y]).ravel()
+            b = np.column_stack([ev.b_x, ev.b_y]).ravel()
+            mbs.SetObjectParameter(self.tread_object, "systemMatrix", np.diag(a))
+            mbs.SetObjectParameter(self.tread_object, "rhsVector", b.tolist())
+        self._keep(ev)

@@ -33,9 +33,14 @@ class TireElement(Protocol):
         """Vertical springs only, for a static solve."""
         ...
 
-    def apply(self, mbs: MainSystem, q: Any, v: Any, states: Any, wheel_torque: Any = None,
+    def set_dynamic(self, mbs: MainSystem) -> None:
+        """Back from a static solve: a run starts from the tyres' initial states."""
+        ...
+
+    def apply(self, mbs: MainSystem, time: float, q: Any, v: Any, wheel_torque: Any = None,
               kinematics: Any = None) -> None:
-        """Evaluate at the state (q, v, own states) and write the loads for the step."""
+        """At the start of a step, the state (q, v) at `time` [s]: update the outputs and
+        what the step needs (own states, loads); wheel_torque (n, 3) [N*m] held over it."""
         ...
 
 
@@ -51,8 +56,9 @@ class TireModel(Protocol):
         ...
 
     def element(self, mbs: MainSystem, ground: int, wheels: list[Any], spin_axis: Any,
-                tires: list[Any], road: Any) -> TireElement:
-        """The force element of all tyres (before Assemble)."""
+                tires: list[Any], road: Any, coupling: str = "implicit") -> TireElement:
+        """The force element of all tyres (before Assemble); coupling: 'implicit' (inside
+        Newton) or 'explicit' (once per step), see solver.coupling."""
         ...
 
     def cornering_stiffness(self, tire: Any, fz: float) -> float:
@@ -85,10 +91,10 @@ class TMeasy:
         return load_tire(path)
 
     def element(self, mbs: MainSystem, ground: int, wheels: list[Any], spin_axis: Any,
-                tires: list[Any], road: Any) -> TireElement:
-        from .exudyn_tires import TireSet
+                tires: list[Any], road: Any, coupling: str = "implicit") -> TireElement:
+        from .exudyn_tires import tire_set
 
-        return TireSet(mbs, ground, wheels, spin_axis, tires, road)
+        return tire_set(mbs, ground, wheels, spin_axis, tires, road, coupling)  # type: ignore[arg-type]
 
     def cornering_stiffness(self, tire: Any, fz: float) -> float:
         from .tmeasy import degressive

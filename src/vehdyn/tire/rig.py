@@ -4,7 +4,7 @@ Each wheel hangs on its own rig: the carrier imposes the horizontal velocity (vx
 stiff velocity controller (native spring-dampers with a velocity offset, so implicit), a rotary
 velocity controller imposes the spin Omega for the wanted longitudinal slip, a generic joint
 keeps the spin axis horizontal and across the travel, and a constant force presses the wheel
-down with the wanted load; the tyre (TireSet) does the rest. Several wheels form one system, so
+down with the wanted load; the tyre (tire.exudyn_tires) does the rest. Several wheels form one system, so
 the same rig measures the cost of n tyres.
 """
 
@@ -19,9 +19,9 @@ from exudyn.itemInterface import LoadForceVector, MarkerBodyPosition, SpringDamp
 
 from ..core import assembly as asm
 from ..core.solver import SolverParameters, dynamic_settings
-from ..road.surface import FlatRoad, Road
+from ..road.layout import LaidOutRoad, RoadSpec
 from ..units import STANDARD_GRAVITY
-from .exudyn_tires import TireSet
+from .exudyn_tires import Coupling, TireSet, tire_set
 from .params import TireParameters
 
 WHEEL_MASS, WHEEL_INERTIA = 20.0, (0.6, 1.0, 0.6)  # [kg], [kg*m^2] an 18-inch wheel, ASSUMED
@@ -53,13 +53,13 @@ class Rig(NamedTuple):
 
 
 def build_rig(tire: TireParameters, fz, speed, long_slip, slip_angle, step: float = 1e-3,
-              dynamics: bool = True, road: Road | None = None, spin: Spin = "imposed",
-              push=0.0) -> Rig:
+              dynamics: bool = True, road: LaidOutRoad | None = None, spin: Spin = "imposed",
+              push=0.0, coupling: Coupling = "implicit") -> Rig:
     """Build n wheels (broadcast arrays) on the rig; see run_rig for the arguments."""
     fz, speed, sx, alpha, push = np.broadcast_arrays(*(np.atleast_1d(np.asarray(a, float))
                                                        for a in (fz, speed, long_slip,
                                                                  slip_angle, push)))
-    road = road or FlatRoad(mu0=tire.mu0)
+    road = road or RoadSpec(mu=tire.mu0).build()
     sc = exu.SystemContainer()
     mbs = sc.AddSystem()
     ground = mbs.CreateGround()
@@ -73,18 +73,19 @@ def build_rig(tire: TireParameters, fz, speed, long_slip, slip_angle, step: floa
         _carrier(mbs, ground, wheel, speed[k], -speed[k] * np.tan(alpha[k]), omegas[-1],
                  fz[k], push[k], spin)
         wheels.append(wheel)
-    tires = TireSet(mbs, ground, wheels, (0.0, 1.0, 0.0), tire, road, dynamics)
+    tires = tire_set(mbs, ground, wheels, (0.0, 1.0, 0.0), tire, road, coupling, dynamics)
     mbs.Assemble()
     tires.bind(mbs)
+    tires.set_dynamic(mbs)
     _initial_velocities(mbs, wheels, speed, -speed * np.tan(alpha), omegas)
     initial_v = mbs.systemData.GetODE2Coordinates_t(configuration=exu.ConfigurationType.Initial)
-    tires(mbs, mbs.systemData.GetODE2Coordinates(), initial_v)
+    tires.apply(mbs, 0.0, mbs.systemData.GetODE2Coordinates(), initial_v)
     return Rig(sc, mbs, tires, step)
 
 
 def run_rig(tire: TireParameters, fz, speed, long_slip, slip_angle, end_time: float = 1.0,
-            step: float = 1e-3, dynamics: bool = True, road: Road | None = None,
-            spin: Spin = "imposed", push=0.0, implicit: bool = False) -> RigResult:
+            step: float = 1e-3, dynamics: bool = True, road: LaidOutRoad | None = None,
+            spin: Spin = "imposed", push=0.0, coupling: Coupling = "implicit") -> RigResult:
     """Run n wheels (broadcast arrays) on the rig.
 
     Args:
@@ -95,21 +96,21 @@ def run_rig(tire: TireParameters, fz, speed, long_slip, slip_angle, end_time: fl
         slip_angle: ISO slip angle [rad]
         end_time, step: simulated time and time step [s]
         dynamics: first-order tread dynamics (True) or steady law
-        road: road surface (default flat with the tyre's mu0)
+        road: the road (default level with the tyre's mu0)
         spin: 'imposed' (velocity-controlled for the slip), 'free' (the tyre alone turns the
             wheel; long_slip only sets the initial spin) or 'locked' (parking brake)
         push: horizontal force along x on a free carrier [N]: with speed = 0 and push != 0 the
             carrier is not velocity-controlled along x (slope hold: push = m g sin(theta))
-        implicit: iterate the tyre loads to the end of each step (TireSet.post_newton) instead
-            of the explicit evaluation at its start
+        coupling: the tyres inside Newton ('implicit') or once per step ('explicit')
     """
-    rig = build_rig(tire, fz, speed, long_slip, slip_angle, step, dynamics, road, spin, push)
+    rig = build_rig(tire, fz, speed, long_slip, slip_angle, step, dynamics, road, spin, push,
+                    coupling)
     mbs, tires = rig.mbs, rig.tires
     history = []
 
     def prestep(mbs, t):
         q, v = mbs.systemData.GetODE2Coordinates(), mbs.systemData.GetODE2Coordinates_t()
-        tires(mbs, q, v)
+        tires.apply(mbs, t - step, q, v)
         o = tires.outputs
         history.append((t - step, o.fx, o.fy, o.fz, o.mz, o.sx, o.sy,
                         tires.wheel_kinematics(q, v)[0][:, 0]))
@@ -118,10 +119,6 @@ def run_rig(tire: TireParameters, fz, speed, long_slip, slip_angle, end_time: fl
     mbs.SetPreStepUserFunction(prestep)
     settings = dynamic_settings(SolverParameters(step=step, end_time=end_time,
                                                  relative_tolerance=1e-6))
-    if implicit:
-        mbs.SetPostNewtonUserFunction(tires.post_newton)
-        settings.timeIntegration.discontinuous.iterationTolerance = 1e-8
-        settings.timeIntegration.discontinuous.maxIterations = 50
     wall = time.perf_counter()
     mbs.SolveDynamic(settings)
     wall = time.perf_counter() - wall

@@ -2,8 +2,8 @@
 open differentials, brakes, aerodynamics, tyres.
 
 Coupling to the implicit integrator:
-- tyres: vertical stiffness implicit (core.ground_springs), tread states as Exudyn ODE1
-  coordinates (tire.exudyn_tires);
+- tyres: evaluated inside Newton (solver.coupling 'implicit') or once per step
+  (tire.exudyn_tires);
 - brakes: the torque -C sat(w/w_lock) is linearised about the start of the step, its slope
   carried by a native RSDA damper between wheel and carrier, the rest by torque loads; inside
   the band the remainder vanishes, so a locked wheel is held fully implicitly;
@@ -57,11 +57,11 @@ class CarLoads:
     Args:
         mbs: Exudyn MainSystem, assembled
         car: the built car; tires: the tyre element of all wheels (corner order)
-        steering_mode: 'angle' or 'torque'; wind: wind over time
+        steering_mode: 'angle' or 'torque'; wind: wind over time; step: time step [s]
     """
 
-    def __init__(self, mbs, car: Car, tires, steering_mode: str, wind: WindSpec):
-        self.car, self.tires, self.wind = car, tires, wind
+    def __init__(self, mbs, car: Car, tires, steering_mode: str, wind: WindSpec, step: float):
+        self.car, self.tires, self.wind, self.step = car, tires, wind, step
         self.steering_mode = steering_mode
         p = car.params
         corners = list(car.corners.values())
@@ -122,7 +122,7 @@ class CarLoads:
         for k, load in enumerate(self.car.carrier_torques):
             mbs.SetLoadParameter(load, "loadVector", (-brake[k] * axis[k]).tolist())
         self._chassis_loads(mbs, state, q, -(axis * np.asarray(drive)[:, None]).sum(axis=0))
-        self.tires.apply(mbs, q, v, self.tires.tread_states(ode1), wheel_torque=wheel_torque,
+        self.tires.apply(mbs, t - self.step, q, v, wheel_torque=wheel_torque,
                          kinematics=kinematics)
 
     def _steering(self, mbs, inputs: DriverInputs, q) -> None:

@@ -43,7 +43,8 @@ class CarVehicle:
         self.tire_model, self.tire_params = load_tires(
             [self.car.axle_of[n].wheel.tire for n in self.car.corners])
         self.tires = self.tire_model.element(mbs, self.car.ground, self.car.wheels, SPIN_AXIS,
-                                             self.tire_params, context.road)
+                                             self.tire_params, context.road,
+                                             s.solver.coupling)
         self.mounts = mount_channels(self.car)
         self.bodies = self.car.bodies
         n = len(self.car.corners)
@@ -57,7 +58,7 @@ class CarVehicle:
     def bind(self, mbs) -> None:
         self.tires.bind(mbs)
         self.loads = CarLoads(mbs, self.car, self.tires, self.scenario.driver.steering_mode,
-                              self.scenario.wind)
+                              self.scenario.wind, self.scenario.solver.step)
 
     # -- static ---------------------------------------------------------------------------
     def set_static_mode(self, mbs, static: bool) -> None:
@@ -67,7 +68,7 @@ class CarVehicle:
             mbs.SetObjectParameter(self.car.steering.angle_constraint, "activeConnector", True)
             mbs.SetObjectParameter(self.car.steering.angle_constraint, "offset", 0.0)
         else:
-            self.tires.springs.invalidate()  # the run writes its own tyre springs
+            self.tires.set_dynamic(mbs)
             mbs.SetObjectParameter(self.car.steering.angle_constraint, "activeConnector",
                                    self.scenario.driver.steering_mode == "angle")
 

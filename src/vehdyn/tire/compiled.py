@@ -1,0 +1,465 @@
+"""The tyre chain of all wheels in one compiled call (numba): contact geometry (tire.contact),
+vertical force, slips and the steady TMeasy law (tire.tmeasy), the tread dynamics
+(tire.dynamics), the loads on the wheel (tire.wheel_loads) and the road under each contact
+(road.layout's tables).
+
+Why compiled: the chain runs at every Newton iteration of an implicit step (tire.implicit) and
+its tangent by finite differences at every Jacobian update; in Python that costs about 0.5 ms
+a call, here a few microseconds. It follows the numpy functions formula by formula (same names,
+same order) and tests/unit/test_tire_compiled.py holds the two equal on random states; the
+numpy functions stay the reference and the documented model.
+
+Arrays by name (the column layout below): one row of LAW per tyre (pack_law), one row of OUT per
+wheel evaluated, one row of TREAD per wheel (the tread deflections at the start of the step and
+their ODE coefficients there). Units: SI.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from .params import TireParameters
+from .tmeasy import LIFT_OFF
+
+# -- LAW: one tyre's parameters (pairs at FzN and 2 FzN) -----------------------------------------
+R0, CZ, DZ, FZN, MU0 = 0, 1, 2, 3, 4
+LON = 5
+"""dF0, FM, sM, FS, sS of the longitudinal direction, each (at FzN, at 2 FzN): 10 columns"""
+LAT = 15
+"""the same for the lateral direction"""
+NL0, SY0, SYE = 25, 27, 29
+FR, VN, WIDTH, FZ_MAX, CX, CY, DX, DY = 31, 32, 33, 34, 35, 36, 37, 38
+LAW_SIZE = 39
+
+# -- OUT: one wheel's evaluation ----------------------------------------------------------------
+FORCE, TORQUE, NORMAL = 0, 3, 6
+"""global force on the wheel centre [N], torque about it [N*m] and road normal: 3 columns each"""
+FZ, FX, FY, MZ, SX, SY, VX, VY = 9, 10, 11, 12, 13, 14, 15, 16
+A_X, A_Y, B_X, B_Y = 17, 18, 19, 20
+"""tread ODE d(e)/dt = a e + b at the evaluated state [1/s, m/s]"""
+XE, YE = 21, 22
+"""the tread deflections the forces were computed with [m]"""
+OUT_SIZE = 23
+
+# -- TREAD: one wheel's tread at the start of the step -------------------------------------------
+T_XE, T_YE, T_AX, T_AY, T_BX, T_BY = 0, 1, 2, 3, 4, 5
+TREAD_SIZE = 6
+
+# -- road tables (road.layout.LaidOutRoad.tables) ------------------------------------------------
+STEP, RAMP, TRAPEZOID, COSINE = 0, 1, 2, 3
+"""obstacle shape codes; an obstacle row: shape, x, height, rise, top, fall, length, y_min,
+y_max"""
+O_SHAPE, O_X, O_HEIGHT, O_RISE, O_TOP, O_FALL, O_LENGTH, O_YMIN, O_YMAX = range(9)
+Z_MU, Z_XMIN, Z_XMAX, Z_YMIN, Z_YMAX = range(5)
+"""a friction zone row"""
+
+# -- flags ---------------------------------------------------------------------------------------
+DYNAMICS, SIMPLE, LAG = 1, 2, 4
+"""bits of `flags`: tread dynamics on, 'simple' combination, tread deflections advanced over the
+step by the exact lag (else taken as given)"""
+
+jit = numba.njit(cache=True, nogil=True)
+
+
+def pack_law(tire: TireParameters) -> np.ndarray:
+    """One tyre's LAW row."""
+    law, tread = tire.law(), tire.tread()
+    row = np.zeros(LAW_SIZE)
+    row[[R0, CZ, DZ, FZN, MU0]] = (tire.unloaded_radius, tire.vertical_stiffness,
+                                   tire.vertical_damping, law.FzN, law.mu0)
+    for start, curve in ((LON, law.longitudinal), (LAT, law.lateral)):
+        for k, name in enumerate(("dF0", "FM", "sM", "FS", "sS")):
+            row[start + 2 * k:start + 2 * k + 2] = getattr(curve, name)
+    row[NL0:NL0 + 2], row[SY0:SY0 + 2], row[SYE:SYE + 2] = law.nL0, law.sy0, law.syE
+    row[[FR, VN, WIDTH, FZ_MAX]] = (law.rolling_resistance, law.vN, law.width,
+                                    law.fz_max_ratio)
+    row[[CX, CY, DX, DY]] = (tread.cx, tread.cy, tread.dx, tread.dy)
+    return row
+
+
+# -- road ----------------------------------------------------------------------------------------
+@jit
+def _obstacle(o, x):
+    """Height [m] and slope dz/dx [-] of one obstacle at x [m] (road.layout.ObstacleSpec)."""
+    x0, h = o[O_X], o[O_HEIGHT]
+    shape = int(o[O_SHAPE])
+    if shape == COSINE:
+        s = (x - x0) / o[O_LENGTH]
+        if 0.0 <= s <= 1.0:
+            return (0.5 * h * (1.0 - math.cos(2.0 * math.pi * s)),
+                    math.pi * h / o[O_LENGTH] * math.sin(2.0 * math.pi * s))
+        return 0.0, 0.0
+    if x < x0:
+        return 0.0, 0.0
+    if shape == STEP:
+        return h, 0.0
+    x1 = x0 + o[O_RISE]
+    if x < x1:
+        return h * (x - x0) / o[O_RISE], h / o[O_RISE]
+    if shape == RAMP:
+        return h, 0.0
+    x2 = x1 + o[O_TOP]
+    if x < x2:
+        return h, 0.0
+    x3 = x2 + o[O_FALL]
+    if x < x3:
+        return h * (x3 - x) / o[O_FALL], -h / o[O_FALL]
+    return 0.0, 0.0
+
+
+@jit
+def road_height_slope(obstacles, x, y):
+    """Road height [m] and slope dz/dx [-] at (x, y) [m]: obstacles covering the point add."""
+    z = 0.0
+    slope = 0.0
+    for i in range(obstacles.shape[0]):
+        o = obstacles[i]
+        if o[O_YMIN] <= y <= o[O_YMAX]:
+            dz, ds = _obstacle(o, x)
+            z += dz
+            slope += ds
+    return z, slope
+
+
+@jit
+def road_mu(zones, mu_base, x, y):
+    """Friction coefficient [-] at (x, y) [m]: the last zone containing the point wins."""
+    mu = mu_base
+    for i in range(zones.shape[0]):
+        zn = zones[i]
+        if zn[Z_XMIN] <= x <= zn[Z_XMAX] and zn[Z_YMIN] <= y <= zn[Z_YMAX]:
+            mu = zn[Z_MU]
+    return mu
+
+
+# -- TMeasy --------------------------------------------------------------------------------------
+@jit
+def _degressive(x_n, x_2n, r):
+    return max(r * (2.0 * x_n - 0.5 * x_2n - (x_n - 0.5 * x_2n) * r), 0.0)
+
+
+@jit
+def _linear(x_n, x_2n, r):
+    return x_n + (x_2n - x_n) * (r - 1.0)
+
+
+@jit
+def _at_load(law, c, r, mu_ratio):
+    """tmeasy.at_load: (dF0, FM, sM, FS, sS) of the direction starting at column c."""
+    dF0 = _degressive(law[c], law[c + 1], r)
+    FM = _degressive(law[c + 2], law[c + 3], r) * mu_ratio
+    sM = max(_linear(law[c + 4], law[c + 5], r), 1e-6) * mu_ratio
+    FS = min(_degressive(law[c + 6], law[c + 7], r) * mu_ratio, FM)
+    sS = max(max(_linear(law[c + 8], law[c + 9], r), 1e-6) * mu_ratio, sM * (1.0 + 1e-6))
+    return dF0, FM, sM, FS, sS
+
+
+@jit
+def _secant(s, dF0, FM, sM, FS, sS):
+    """tmeasy.characteristic: F(s)/s for s >= 0."""
+    b = dF0 * sM / FM if FM > 0.0 else 0.0
+    sigma = s / sM
+    secant_1 = dF0 / (1.0 + sigma * (sigma + b - 2.0))
+    if s <= sM:
+        return secant_1
+    blend = min(max((s - sM) / (sS - sM), 0.0), 1.0) if sS > sM else 1.0
+    return (FM - (FM - FS) * blend * blend * (3.0 - 2.0 * blend)) / s
+
+
+@jit
+def _combined(sx, sy, px, py, simple, sb):
+    """tmeasy.combined: secant, secant_x, secant_y."""
+    if simple:
+        n_x = n_y = 1.0
+    else:
+        rx = px[1] / (px[0] if px[0] > 0.0 else 1.0)
+        ry = py[1] / (py[0] if py[0] > 0.0 else 1.0)
+        rsum = rx + ry if rx + ry > 0.0 else 1.0
+        both = px[2] + py[2]
+        n_x, n_y = px[2] / both + rx / rsum, py[2] / both + ry / rsum
+    hx, hy = sx / n_x, sy / n_y
+    planar = math.hypot(hx, hy)
+    s = planar if simple else math.hypot(planar, sb)
+    if planar > 0.0:
+        cos, sin = hx / planar, hy / planar
+    else:
+        cos, sin = 1.0, 0.0
+    secant = _secant(s, math.hypot(px[0] * n_x * cos, py[0] * n_y * sin),
+                     math.hypot(px[1] * cos, py[1] * sin),
+                     math.hypot(px[2] / n_x * cos, py[2] / n_y * sin),
+                     math.hypot(px[3] * cos, py[3] * sin),
+                     math.hypot(px[4] / n_x * cos, py[4] / n_y * sin))
+    if s <= 0.0:
+        return secant, px[0], py[0]
+    return secant, secant / n_x, secant / n_y
+
+
+@jit
+def _trail_ratio(sy, nL0, sy0, syE):
+    """tmeasy.pneumatic_trail_ratio."""
+    a = abs(sy)
+    syE = max(syE, sy0)
+    w = sy0 / syE
+    s = a / sy0
+    if a <= sy0:
+        return nL0 * ((1.0 - w) * (1.0 - s) + w * (1.0 - (3.0 - 2.0 * s) * s * s))
+    if a <= syE and syE > sy0:
+        return -nL0 * (1.0 - w) * (a - sy0) / sy0 * ((syE - a) / (syE - sy0)) ** 2
+    return 0.0
+
+
+@jit
+def lag(e0, a0, b0, a1, b1, h):
+    """Exact solution over h [s] of d(e)/dt = a e + b(t) with a the mean of a0, a1 [1/s] and b
+    linear from b0 to b1 (first-order hold): second order in h, stable for any h a > -inf."""
+    if h <= 0.0:
+        return e0
+    a = 0.5 * (a0 + a1)
+    ah = a * h
+    if abs(ah) < 1e-4:  # series of (phi - 1)/a and (phi - 1 - a h)/(a^2 h)
+        g1 = h * (1.0 + 0.5 * ah + ah * ah / 6.0)
+        g2 = 0.5 * h * (1.0 + ah / 3.0 + ah * ah / 12.0)
+    else:
+        phi_1 = math.expm1(ah)
+        g1 = phi_1 / a
+        g2 = (phi_1 - ah) / (a * ah)
+    return (1.0 + a * g1) * e0 + b0 * g1 + (b1 - b0) * g2
+
+
+# -- one wheel -----------------------------------------------------------------------------------
+@jit
+def _cross(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+@jit
+def _dot(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+@jit
+def wheel(law, centre, axis, vel, omega, obstacles, zones, mu_base, tread, h, flags, extra,
+          out):
+    """One wheel's loads and outputs into `out` (an OUT row).
+
+    centre, axis, vel, omega: wheel centre [m], unit spin axis, velocity [m/s] and angular
+    velocity [rad/s] (global 3-tuples); tread: the wheel's TREAD row; h: time since the
+    tread row's state [s] (flag LAG); extra: further torque on the wheel [N*m] (global).
+    """
+    dynamics, simple, advance = flags & DYNAMICS, flags & SIMPLE, flags & LAG
+    r0 = law[R0]
+    # contact geometry (tire.contact.contact_state): probe, road there, plane of the contact
+    ez0 = (-axis[2] * axis[0], -axis[2] * axis[1], 1.0 - axis[2] * axis[2])
+    norm = math.sqrt(_dot(ez0, ez0))
+    px, py = centre[0] - r0 * ez0[0] / norm, centre[1] - r0 * ez0[1] / norm
+    road_z, slope = road_height_slope(obstacles, px, py)
+    ns = math.sqrt(slope * slope + 1.0)
+    n = (-slope / ns, 0.0, 1.0 / ns)
+    c = _cross(axis, n)
+    cn = math.sqrt(_dot(c, c))
+    ex = (c[0] / cn, c[1] / cn, c[2] / cn)
+    el = _cross(n, ex)
+    er = _cross(ex, axis)
+    cos_r = _dot(er, n)
+    r_s = ((centre[0] - px) * n[0] + (centre[1] - py) * n[1] + (centre[2] - road_z) * n[2]) \
+        / cos_r
+    point = (centre[0] - r_s * er[0], centre[1] - r_s * er[1], centre[2] - r_s * er[2])
+    spin = _dot(omega, axis)
+    lever = (point[0] - centre[0], point[1] - centre[1], point[2] - centre[2])
+    turn = _cross((omega[0] - spin * axis[0], omega[1] - spin * axis[1],
+                   omega[2] - spin * axis[2]), lever)
+    v_point = (vel[0] + turn[0], vel[1] + turn[1], vel[2] + turn[2])
+    deflection_rate = -_dot(vel, n) / cos_r
+    deflection = r0 - r_s
+    r_dyn = 2.0 / 3.0 * r0 + 1.0 / 3.0 * min(r_s, r0)
+    vx, vy = _dot(v_point, ex), _dot(v_point, el)
+    camber = math.asin(min(max(_dot(axis, n), -1.0), 1.0))
+    omega_normal = _dot(omega, n)
+    mu = road_mu(zones, mu_base, point[0], point[1])
+    # vertical force, contact length, slips (tire.wheel_loads.steady_tire)
+    fz = law[CZ] * deflection + law[DZ] * deflection_rate
+    fz = max(fz, 0.0) if deflection > 0.0 else 0.0
+    length = 2.0 * math.sqrt(r0 * max(deflection, 0.0))
+    v_star = r_dyn * abs(spin) + law[VN]
+    sx = -(vx - r_dyn * spin) / v_star
+    sy = -vy / v_star
+    s_camber = -0.5 * length * spin * math.sin(camber) / v_star
+    bore_radius = (length + law[WIDTH]) / 6.0
+    s_bore = -bore_radius * omega_normal / v_star
+    spin_sign = r_dyn * spin / (abs(r_dyn * spin) + law[VN])
+    # steady TMeasy forces (tire.tmeasy.steady_forces)
+    loaded = fz > LIFT_OFF * law[FZN]
+    ratio = min(max(fz / law[FZN], LIFT_OFF), law[FZ_MAX])
+    mu_ratio = max(mu / law[MU0], 1e-6)
+    p_lon = _at_load(law, LON, ratio, mu_ratio)
+    p_lat = _at_load(law, LAT, ratio, mu_ratio)
+    secant, sec_x, sec_y = _combined(sx, sy, p_lon, p_lat, simple, s_bore)
+    fx_s, fy_s = sec_x * sx, sec_y * sy
+    trail = _trail_ratio(sy, max(_linear(law[NL0], law[NL0 + 1], ratio), 0.0),
+                         max(_linear(law[SY0], law[SY0 + 1], ratio) * mu_ratio, 1e-6),
+                         max(_linear(law[SYE], law[SYE + 1], ratio) * mu_ratio, 1e-6)) * length
+    bore_mz = bore_radius * secant * s_bore
+    my = -law[FR] * max(fz, 0.0) * r_s * spin_sign
+    if not loaded:
+        fx_s = fy_s = sec_x = sec_y = trail = bore_mz = my = 0.0
+    fy_s_camber = fy_s + sec_y * s_camber / 3.0
+    # tread dynamics (tire.dynamics.tread_rates) or the steady force
+    xe, ye = tread[T_XE], tread[T_YE]
+    if dynamics:
+        den_x = v_star * law[DX] + sec_x
+        den_y = v_star * law[DY] + sec_y
+        a_x = -v_star * law[CX] / den_x
+        a_y = -v_star * law[CY] / den_y
+        b_x = -sec_x * (vx - r_dyn * spin) / den_x
+        b_y = -sec_y * (vy - s_camber * v_star / 3.0) / den_y
+        if advance:
+            xe = lag(xe, tread[T_AX], tread[T_BX], a_x, b_x, h)
+            ye = lag(ye, tread[T_AY], tread[T_BY], a_y, b_y, h)
+        fx = law[CX] * xe + law[DX] * (a_x * xe + b_x)
+        fy = law[CY] * ye + law[DY] * (a_y * ye + b_y)
+    else:
+        fx, fy = fx_s, fy_s_camber
+        a_x = a_y = b_x = b_y = 0.0
+    # trail torque of the force applied + bore torque, as TireSet's numpy path composes it
+    mz = -trail * fy + bore_mz + trail * (fy_s_camber - fy_s)
+    for k in range(3):
+        out[FORCE + k] = fx * ex[k] + fy * el[k] + fz * n[k]
+        out[NORMAL + k] = n[k]
+    moment = _cross(lever, (out[FORCE], out[FORCE + 1], out[FORCE + 2]))
+    for k in range(3):
+        out[TORQUE + k] = moment[k] + mz * n[k] + my * axis[k] + extra[k]
+    out[FZ], out[FX], out[FY], out[MZ] = fz, fx, fy, mz
+    out[SX], out[SY], out[VX], out[VY] = sx, sy, vx, vy
+    out[A_X], out[A_Y], out[B_X], out[B_Y] = a_x, a_y, b_x, b_y
+    out[XE], out[YE] = xe, ye
+
+
+# -- wheels on Exudyn nodes ----------------------------------------------------------------------
+@jit
+def rotation_matrix(rx, ry, rz):
+    """Body-to-global rotation of a rotation vector [rad] (Rodrigues)."""
+    angle = math.sqrt(rx * rx + ry * ry + rz * rz)
+    r = np.eye(3)
+    if angle < 1e-12:
+        return r
+    x, y, z = rx / angle, ry / angle, rz / angle
+    c, s = math.cos(angle), math.sin(angle)
+    k = 1.0 - c
+    r[0, 0], r[0, 1], r[0, 2] = c + x * x * k, x * y * k - z * s, x * z * k + y * s
+    r[1, 0], r[1, 1], r[1, 2] = y * x * k + z * s, c + y * y * k, y * z * k - x * s
+    r[2, 0], r[2, 1], r[2, 2] = z * x * k - y * s, z * y * k + x * s, c + z * z * k
+    return r
+
+
+@jit
+def _turned(rot, x, y, z):
+    """rot @ (x, y, z) as a 3-tuple."""
+    return (rot[0, 0] * x + rot[0, 1] * y + rot[0, 2] * z,
+            rot[1, 0] * x + rot[1, 1] * y + rot[1, 2] * z,
+            rot[2, 0] * x + rot[2, 1] * y + rot[2, 2] * z)
+
+
+@jit
+def _wheel_at(rot, i, q, v, ref, axis_local, law, obstacles, zones, mu_base, tread, h, flags,
+              extra, out):
+    """One wheel whose node coordinates start at q[i] (displacement, rotation vector) and
+    v[i] (velocity, body-frame angular velocity), with the node's rotation matrix `rot`."""
+    centre = (ref[0] + q[i], ref[1] + q[i + 1], ref[2] + q[i + 2])
+    axis = _turned(rot, axis_local[0], axis_local[1], axis_local[2])
+    omega = _turned(rot, v[i + 3], v[i + 4], v[i + 5])
+    wheel(law, centre, axis, (v[i], v[i + 1], v[i + 2]), omega, obstacles, zones, mu_base,
+          tread, h, flags, extra, out)
+
+
+@jit
+def evaluate(q, v, offsets, ref, axis_local, laws, obstacles, zones, mu_base, tread, h, flags,
+             extra, out):
+    """All wheels: wheel k's node coordinates start at offsets[k] of q and v; rows into out."""
+    for k in range(offsets.shape[0]):
+        i = offsets[k]
+        rot = rotation_matrix(q[i + 3], q[i + 4], q[i + 5])
+        _wheel_at(rot, i, q, v, ref[k], axis_local, laws[k], obstacles, zones, mu_base,
+                  tread[k], h, flags, extra[k], out[k])
+
+
+@jit
+def _generalized(rot, row, f, j):
+    """Generalized force of a Lie-group rigid-body node: global force, body-frame torque."""
+    for a in range(3):
+        f[j + a] = row[FORCE + a]
+        f[j + 3 + a] = (rot[0, a] * row[TORQUE] + rot[1, a] * row[TORQUE + 1]
+                        + rot[2, a] * row[TORQUE + 2])
+
+
+@jit
+def generalized_forces(q, v, ref, axis_local, laws, obstacles, zones, mu_base, tread, h, flags,
+                       extra, out):
+    """The forces of wheels on consecutive nodes (6 coordinates each, q and v of one
+    ObjectGenericODE2) as its generalized force vector; the rows of `out` filled on the way."""
+    n = ref.shape[0]
+    f = np.empty(6 * n)
+    for k in range(n):
+        rot = rotation_matrix(q[6 * k + 3], q[6 * k + 4], q[6 * k + 5])
+        _wheel_at(rot, 6 * k, q, v, ref[k], axis_local, laws[k], obstacles, zones, mu_base,
+                  tread[k], h, flags, extra[k], out[k])
+        _generalized(rot, out[k], f, 6 * k)
+    return f
+
+
+@jit
+def _rotated(rot, k, eps):
+    """rot composed with a body-frame rotation eps [rad] about axis k (Exudyn's Lie-group
+    increment)."""
+    inc = rotation_matrix(eps if k == 0 else 0.0, eps if k == 1 else 0.0,
+                          eps if k == 2 else 0.0)
+    out = np.empty((3, 3))
+    for a in range(3):
+        for b in range(3):
+            out[a, b] = rot[a, 0] * inc[0, b] + rot[a, 1] * inc[1, b] + rot[a, 2] * inc[2, b]
+    return out
+
+
+@jit
+def jacobian(q, v, ref, axis_local, laws, obstacles, zones, mu_base, tread, h, flags, extra,
+             factor_q, factor_v):
+    """d(-f)/dq * factor_q + d(-f)/dv * factor_v of generalized_forces by forward differences
+    (rotations by body-frame increments, as Exudyn's Lie-group nodes move): block diagonal."""
+    n = ref.shape[0]
+    jac = np.zeros((6 * n, 6 * n))
+    row = np.empty(OUT_SIZE)
+    f0 = np.empty(6)
+    f1 = np.empty(6)
+    for k in range(n):
+        i = 6 * k
+        rot = rotation_matrix(q[i + 3], q[i + 4], q[i + 5])
+        qk = q[i:i + 6].copy()
+        vk = v[i:i + 6].copy()
+        _wheel_at(rot, 0, qk, vk, ref[k], axis_local, laws[k], obstacles, zones, mu_base,
+                  tread[k], h, flags, extra[k], row)
+        _generalized(rot, row, f0, 0)
+        for c in range(12):
+            r1 = rot
+            if c < 3:
+                eps = 1e-7 * max(1.0, abs(qk[c]))
+                qk[c] += eps
+            elif c < 6:
+                eps = 1e-7
+                r1 = _rotated(rot, c - 3, eps)
+            else:
+                eps = 1e-7 * max(1.0, abs(vk[c - 6]))
+                vk[c - 6] += eps
+            _wheel_at(r1, 0, qk, vk, ref[k], axis_local, laws[k], obstacles, zones, mu_base,
+                      tread[k], h, flags, extra[k], row)
+            _generalized(r1, row, f1, 0)
+            scale = -(factor_q if c < 6 else factor_v) / eps
+            col = i + (c if c < 6 else c - 6)
+            for a in range(6):
+                jac[i + a, col] += scale * (f1[a] - f0[a])
+            if c < 3:
+                qk[c] -= eps
+            elif c >= 6:
+                vk[c - 6] -= eps
+    return jac

@@ -1,0 +1,151 @@
+"""The compiled tyre chain (tire.compiled) equals the vectorised reference (numpy) on random
+wheel states and roads: contact geometry, vertical force, combined slip with camber and bore,
+trail, rolling resistance, tread dynamics and the resulting wheel loads; its tread lag is the
+exact solution of the linear first-order ODE; its Jacobian is the tangent of its forces."""
+
+import exudyn as exu
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.integrate import solve_ivp
+from scipy.spatial.transform import Rotation
+
+from vehdyn.core import assembly as asm
+from vehdyn.road.layout import RoadSpec
+from vehdyn.tire import compiled as C
+from vehdyn.tire.exudyn_tires import ExplicitTires
+from vehdyn.tire.params import load_tire
+
+TIRES = [load_tire("passenger_225_40_R18"), load_tire("passenger_255_35_R18")]
+ROADS = [RoadSpec(mu=1.0),
+         RoadSpec(mu=1.0, friction=[{"mu": 0.3, "x_min": 0.0, "y_max": 0.0}]),
+         RoadSpec(mu=0.9, obstacles=[{"shape": "cosine", "x": -0.3, "length": 0.8,
+                                      "height": 0.05}]),
+         RoadSpec(obstacles=[{"shape": "trapezoid", "x": -0.2, "height": 0.04,
+                              "rise_length": 0.3, "top_length": 0.1, "fall_length": 0.2,
+                              "y_min": -0.5}]),
+         RoadSpec(obstacles=[{"shape": "ramp", "x": 0.1, "height": -0.03, "rise_length": 0.5}])]
+
+
+def _tire_set(road, dynamics, combination):
+    mbs = exu.SystemContainer().AddSystem()
+    ground = mbs.CreateGround()
+    wheels = [asm.add_rigid_body(mbs, f"w{k}", (0.0, 0.0, 0.3), asm.body_inertia(20, [1, 1, 1]),
+                                 (0.0, 0.0, -9.81))
+              for k in range(4)]
+    tires = ExplicitTires(mbs, ground, wheels, (0, 1, 0),
+                          [TIRES[0], TIRES[0], TIRES[1], TIRES[1]], road.build(), dynamics,
+                          combination)
+    mbs.Assemble()
+    tires.bind(mbs)
+    return tires
+
+
+def _state(values):
+    """System coordinates q, v of four wheels from hypothesis' numbers in [-1, 1]."""
+    rng = np.array(values)
+    pos = np.column_stack([0.4 * rng[:, 0], 0.8 * rng[:, 1], 0.02 * rng[:, 2]])
+    rotvec = np.column_stack([0.1 * rng[:, 3], 0.05 * rng[:, 4] + 3.0 * rng[:, 5],
+                              0.3 * rng[:, 5]])
+    vel = np.column_stack([20.0 * (1 + rng[:, 6]), 3.0 * rng[:, 7], 0.5 * rng[:, 2]])
+    spin = vel[:, 0] / 0.31 * (1.0 + 0.3 * rng[:, 3])
+    omega_local = np.column_stack([0.2 * rng[:, 4], spin, 0.5 * rng[:, 6]])
+    q = np.column_stack([pos, rotvec]).ravel()
+    v = np.column_stack([vel, omega_local]).ravel()
+    return q, v, rng
+
+
+finite = st.floats(-1.0, 1.0)
+wheel_states = st.lists(st.tuples(*[finite] * 8), min_size=4, max_size=4)
+
+
+@given(wheel_states, st.sampled_from(range(len(ROADS))), st.booleans(),
+       st.sampled_from(["normalized", "simple"]))
+def test_compiled_chain_equals_the_numpy_chain(states, road_index, dynamics, combination):
+    tires = _tire_set(ROADS[road_index], dynamics, combination)
+    q, v, rng = _state(states)
+    xe, ye = 1e-3 * rng[:, 6], 1e-3 * rng[:, 7]
+    extra = 10.0 * rng[:, :3]
+    ref = tires.evaluate_numpy(tires.wheel_kinematics(q, v), xe, ye, extra)
+    rows = np.zeros((4, C.TREAD_SIZE))
+    rows[:, C.T_XE], rows[:, C.T_YE] = xe, ye
+    got = tires.evaluate(q, v, rows, 0.0, False, extra)
+    for name, x, y in zip(ref._fields, ref, got, strict=True):
+        assert np.allclose(x, y, rtol=1e-9, atol=1e-9 * (1.0 + np.abs(x).max())), name
+
+
+@given(st.floats(-1.0, 1.0), st.floats(-1.0, 1.0))
+def test_compiled_road_equals_the_layout(x, y):
+    for spec in ROADS:
+        road = spec.build()
+        obstacles, zones, mu = road.tables()
+        z, slope = C.road_height_slope(obstacles, 2.0 * x, y)
+        assert z == pytest.approx(float(road.height(2.0 * x, y)), abs=1e-12)
+        n = road.normal(2.0 * x, y)
+        assert -slope / np.hypot(slope, 1.0) == pytest.approx(float(n[0]), abs=1e-12)
+        assert C.road_mu(zones, mu, 2.0 * x, y) == float(road.mu(2.0 * x, y))
+
+
+@pytest.mark.parametrize("h", [1e-4, 2e-3, 0.05])
+def test_tread_lag_is_the_exact_solution_for_a_linear_input(h):
+    """d(e)/dt = a e + b(t) with constant a and b linear over the step: lag is exact, for
+    steps far beyond the time constant -1/a too (here 2 ms)."""
+    a, b0, b1, e0 = -500.0, 2.0, -3.0, 1e-3
+    exact = solve_ivp(lambda t, e: a * e + b0 + (b1 - b0) * t / h, (0.0, h), [e0],
+                      rtol=1e-12, atol=1e-15).y[0, -1]
+    assert C.lag(e0, a, b0, a, b1, h) == pytest.approx(exact, rel=1e-9, abs=1e-15)
+
+
+def test_tread_lag_is_second_order_when_the_time_constant_changes():
+    """a(t) linear over the step as well: the error of the mean-a lag falls with h^3 per step
+    (second order over an interval)."""
+    def error(h):
+        a0, a1, b0, b1 = -400.0, -400.0 - 2e5 * h, 1.0, 1.0 + 50.0 * h
+
+        def rhs(t, e):
+            s = t / h
+            return (a0 + (a1 - a0) * s) * e + b0 + (b1 - b0) * s
+        exact = solve_ivp(rhs, (0.0, h), [0.0], rtol=1e-12, atol=1e-16).y[0, -1]
+        return abs(C.lag(0.0, a0, b0, a1, b1, h) - exact)
+    assert error(1e-3) / error(5e-4) == pytest.approx(8.0, rel=0.15)
+
+
+@settings(max_examples=20)
+@given(wheel_states)
+def test_the_jacobian_is_the_tangent_of_the_generalized_forces(states):
+    """Columns of compiled.jacobian against central differences of generalized_forces: the
+    translations and velocities directly, the rotations by body-frame increments composed
+    with the node's rotation (Exudyn's Lie-group update)."""
+    tires = _tire_set(ROADS[2], True, "normalized")
+    q, v, rng = _state(states)
+    tread = np.zeros((4, C.TREAD_SIZE))
+    tread[:, C.T_XE] = 1e-3 * rng[:, 6]
+    args = (tires._ref, tires.axis_local, tires.laws, tires.obstacles, tires.zones,
+            tires.mu_base, tread, 2e-3, C.DYNAMICS | C.LAG, np.zeros((4, 3)))
+    out = np.zeros((4, C.OUT_SIZE))
+    jac = C.jacobian(q, v, *args, 1.0, 0.0)
+    jac_v = C.jacobian(q, v, *args, 0.0, 1.0)
+
+    def f(q_, v_):
+        return C.generalized_forces(q_, v_, *args, out)
+
+    scale = np.abs(f(q, v)).max()
+    for col in range(24):
+        k, c = divmod(col, 6)
+        dq, dv = np.zeros(24), np.zeros(24)
+        if c < 3:
+            dq[col] = 1e-6
+            fd = (f(q + dq, v) - f(q - dq, v)) / 2e-6
+        else:  # rotation: compose R exp(+-eps) and turn back into a rotation vector
+            fd = np.zeros(24)
+            for sign in (1.0, -1.0):
+                r = Rotation.from_rotvec(q[6 * k + 3:6 * k + 6]) \
+                    * Rotation.from_rotvec(sign * 1e-6 * np.eye(3)[c - 3])
+                qs = q.copy()
+                qs[6 * k + 3:6 * k + 6] = r.as_rotvec()
+                fd += sign * f(qs, v) / 2e-6
+        assert np.allclose(-jac[:, col], fd, atol=1e-4 * scale), f"q column {col}"
+        dv[col] = 1e-5
+        fd_v = (f(q, v + dv) - f(q, v - dv)) / 2e-5
+        assert np.allclose(-jac_v[:, col], fd_v, atol=1e-4 * scale), f"v column {col}"
