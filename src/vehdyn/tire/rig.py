@@ -4,8 +4,8 @@ Each wheel hangs on its own rig: the carrier imposes the horizontal velocity (vx
 stiff velocity controller (native spring-dampers with a velocity offset, so implicit), a rotary
 velocity controller imposes the spin Omega for the wanted longitudinal slip, a generic joint
 keeps the spin axis horizontal and across the travel, and a constant force presses the wheel
-down with the wanted load; the tyre (tire.exudyn_tires) does the rest. Several wheels form one system, so
-the same rig measures the cost of n tyres.
+down with the wanted load; the tyre (tire.exudyn_tires) does the rest. Several wheels form one
+system, so the same rig measures the cost of n tyres.
 """
 
 from __future__ import annotations
