@@ -47,6 +47,10 @@ class SimulationError(Exception):
         super().__init__(f"{what} at t = {time:.4g} s: {message}" if message else
                          f"{what} at t = {time:.4g} s")
 
+    def __reduce__(self):
+        # pickled with its own arguments, so it crosses process boundaries (worker pools)
+        return (type(self), (self.message, self.time, self.partial, self.interrupted))
+
 
 LINE_LIMIT = 290
 """longest error message [characters] (300 with "error: "): a name of thousands of
