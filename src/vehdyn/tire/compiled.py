@@ -386,6 +386,17 @@ def evaluate(q, v, offsets, ref, axis_local, laws, obstacles, zones, mu_base, tr
 
 
 @jit
+def spin_axes(q, offsets, axis_local, out):
+    """Global spin axis of each wheel (rows of out) from its node's rotation vector in q."""
+    for k in range(offsets.shape[0]):
+        i = offsets[k]
+        rot = rotation_matrix(q[i + 3], q[i + 4], q[i + 5])
+        out[k, 0], out[k, 1], out[k, 2] = _turned(rot, axis_local[0], axis_local[1],
+                                                  axis_local[2])
+    return out
+
+
+@jit
 def _generalized(rot, row, f, j):
     """Generalized force of a Lie-group rigid-body node: global force, body-frame torque."""
     for a in range(3):

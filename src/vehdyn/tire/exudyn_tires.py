@@ -90,12 +90,13 @@ class Evaluation(NamedTuple):
     ye: np.ndarray
 
     @classmethod
-    def of_rows(cls, out: np.ndarray) -> Evaluation:
-        """From compiled OUT rows (n, OUT_SIZE)."""
-        return cls(out[:, C.FORCE:C.FORCE + 3].copy(), out[:, C.TORQUE:C.TORQUE + 3].copy(),
-                   out[:, C.NORMAL:C.NORMAL + 3].copy(),
-                   *(out[:, c].copy() for c in (C.FZ, C.FX, C.FY, C.MZ, C.SX, C.SY, C.VX, C.VY,
-                                                C.A_X, C.A_Y, C.B_X, C.B_Y, C.XE, C.YE)))
+    def of_rows(cls, rows: np.ndarray) -> Evaluation:
+        """From compiled OUT rows (n, OUT_SIZE): views into one copy of them."""
+        out = rows.copy()
+        return cls(out[:, C.FORCE:C.FORCE + 3], out[:, C.TORQUE:C.TORQUE + 3],
+                   out[:, C.NORMAL:C.NORMAL + 3],
+                   *(out[:, c] for c in (C.FZ, C.FX, C.FY, C.MZ, C.SX, C.SY, C.VX, C.VY,
+                                         C.A_X, C.A_Y, C.B_X, C.B_Y, C.XE, C.YE)))
 
     @property
     def outputs(self) -> TireOutputs:
@@ -160,6 +161,11 @@ class TireSet:
     def bind(self, mbs) -> None:
         """Read coordinate indices (after Assemble)."""
         self._idx = np.array([mbs.GetNodeODE2Index(w.node) for w in self.wheels], np.int64)
+
+    def spin_axes(self, q) -> np.ndarray:
+        """Global spin axis of each wheel (n, 3) at the coordinates q."""
+        return C.spin_axes(np.asarray(q, float), self._idx, self.axis_local,
+                           np.empty((len(self.wheels), 3)))
 
     def wheel_kinematics(self, q, v):
         """Centres, spin axes, velocities and angular velocities (n, 3) in global axes."""

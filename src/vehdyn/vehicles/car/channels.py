@@ -51,14 +51,20 @@ def mount_channels(car: Car) -> list[MountChannel]:
 
 
 def mount_forces(mbs, channels: list[MountChannel]) -> np.ndarray:
-    """Current values of the mount channels (parts of one element are summed later)."""
+    """Current values of the mount channels (parts of one element are summed later); each
+    element's output is read once (a force vector gives several channels)."""
+    outputs: dict = {}
     values = []
     for m in channels:
-        try:
-            v = mbs.GetObjectOutput(m.item, m.output)
-        except (RuntimeError, ValueError):  # an inactive element (the angle constraint)
-            v = 0.0
-        values.append(m.sign * float(v if m.component is None else v[m.component]))
+        key = (m.item, m.output)
+        if key not in outputs:
+            try:
+                outputs[key] = mbs.GetObjectOutput(m.item, m.output)
+            except (RuntimeError, ValueError):  # an inactive element (the angle constraint)
+                outputs[key] = None
+        v = outputs[key]
+        values.append(0.0 if v is None else
+                      m.sign * float(v if m.component is None else v[m.component]))
     return np.array(values)
 
 

@@ -83,6 +83,8 @@ class CarLoads:
         self.drive_torques = np.zeros(n)
         self.relative_spin = np.zeros(n)
         self.aero = None
+        self._state: VehicleState | None = None
+        self._state_of = None  # the coordinate array _state was computed from
         mbs.SetObjectParameter(car.steering.angle_constraint, "activeConnector",
                                steering_mode == "angle")
         # d(T)/dt = (target - T) / tau: the constant part once, the target each step
@@ -91,7 +93,13 @@ class CarLoads:
 
     # -- state --------------------------------------------------------------------------------
     def vehicle_state(self, t: float, q, v) -> VehicleState:
-        """Driver's view of the car at the state (q, v) and time t [s]."""
+        """Driver's view of the car at the state (q, v) and time t [s] (computed once per
+        step: the run loop asks for it before the loads, with the same arrays)."""
+        if self._state is None or self._state_of is not q or self._state.time != t:
+            self._state, self._state_of = self._vehicle_state(t, q, v), q
+        return self._state
+
+    def _vehicle_state(self, t: float, q, v) -> VehicleState:
         i = self._ic
         pos = self.car.chassis.position + q[i + TRANSLATION]
         r = rotation_matrix(q[i + ROTATION])
@@ -109,8 +117,7 @@ class CarLoads:
         state = self.vehicle_state(t, q, v)
         self.inputs = inputs
         self._steering(mbs, inputs, q)
-        kinematics = self.tires.wheel_kinematics(q, v)
-        axis = kinematics[1]
+        axis = self.tires.spin_axes(q)
         # wheel and carrier share their body y axis (the bearing): the spin about it is the
         # y component of the body-frame angular velocities
         self.relative_spin = v[self._wheel_idx + SPIN] - v[self._carrier_idx + SPIN]
@@ -122,8 +129,7 @@ class CarLoads:
         for k, load in enumerate(self.car.carrier_torques):
             mbs.SetLoadParameter(load, "loadVector", (-brake[k] * axis[k]).tolist())
         self._chassis_loads(mbs, state, q, -(axis * np.asarray(drive)[:, None]).sum(axis=0))
-        self.tires.apply(mbs, t - self.step, q, v, wheel_torque=wheel_torque,
-                         kinematics=kinematics)
+        self.tires.apply(mbs, t - self.step, q, v, wheel_torque=wheel_torque)
 
     def _steering(self, mbs, inputs: DriverInputs, q) -> None:
         s = self.car.steering
