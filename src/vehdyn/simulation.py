@@ -141,7 +141,7 @@ class Simulation:
         self._prepare(driver)
         self.vehicle.start_in_steady_drive(mbs, driver, s)
         rec = Recorder(mbs.systemData.GetODE2Coordinates().size, self.vehicle.record_shapes,
-                       s.solver.output_period, s.solver.end_time)
+                       s.solver.recorded_period, s.solver.end_time)
         self.recorder = rec
         loop = RunLoop(self.vehicle, driver, rec, s.solver.step,
                        progress_hook(self.progress, s.solver.end_time),
@@ -154,6 +154,9 @@ class Simulation:
             if self.progress is not None:  # also when the stop condition ended it early
                 self.progress(1.0)
         result = self._result(rec.trimmed(), wall, error is None, loop.stop)
+        if abs(s.solver.recorded_period - s.solver.output_period) > 1e-9 * s.solver.step:
+            result.notes.append(f"output period {s.solver.output_period * 1e3:g} ms recorded "
+                                f"every {s.solver.recorded_period * 1e3:g} ms (whole steps)")
         if error is not None:
             t_fail = float(rec.time[-1]) if rec.count else 0.0
             why = "interrupted" if error == INTERRUPTED else "the solver failed"
@@ -214,12 +217,29 @@ class RunLoop:
         self.vehicle, self.driver, self.recorder = vehicle, driver, recorder
         self.step, self.progress, self.stop = step, progress, stop
         self.inputs = DriverInputs(0.0, 0.0, 0.0)
+        self._acted: float | None = None  # when the driver last acted [s]
+        self._steering_from = 0.0
 
     def _apply(self, mbs, t: float, q, v):
+        t_start, period = t - self.step, self.driver.period
         state = self.vehicle.state(t, q, v)
-        self.inputs = self.driver(state, self.step)
-        self.vehicle.apply(mbs, t, q, v, self.inputs)
+        if self._acted is None or t_start >= self._acted + period - 1e-6 * self.step:
+            # the driver sees the state at the start of its period; signals are read at its
+            # end, as a step-synchronous driver reads them at the step's end
+            new = self.driver(state._replace(time=t_start + period), period)
+            self._steering_from = self.inputs.steering if self._acted is not None else new.steering
+            self.inputs, self._acted = new, t_start
+        self.vehicle.apply(mbs, t, q, v, self._held_inputs(t))
         return state
+
+    def _held_inputs(self, t: float) -> DriverInputs:
+        """The driver's inputs at the end t [s] of a step: the steering ramps over the driver's
+        period from its last command to the new one (a first-order hold, so that every step
+        that divides the period sees the same continuous steering), the pedals are held."""
+        assert self._acted is not None
+        share = min(1.0, (t - self._acted) / self.driver.period)
+        steering = self._steering_from + share * (self.inputs.steering - self._steering_from)
+        return self.inputs._replace(steering=steering)
 
     def first_step(self, mbs) -> None:
         """The loads of the first step (Exudyn calls the pre-step function only after it has

@@ -46,3 +46,11 @@ def test_model_override_through_scenario_prefix():
 def test_missing_file():
     with pytest.raises(InputError, match="no such file"):
         load_scenario("does/not/exist.toml")
+
+
+@pytest.mark.parametrize("step, asked, recorded", [(0.004, 0.005, 0.004), (0.004, 0.011, 0.012),
+                                                   (0.001, 0.005, 0.005), (0.005, 0.001, 0.005)])
+def test_output_period_is_a_whole_number_of_steps(step, asked, recorded):
+    from vehdyn.core.solver import SolverParameters
+    solver = SolverParameters(step=step, output_period=asked, end_time=1.0)
+    assert solver.recorded_period == pytest.approx(recorded, rel=1e-12)

@@ -92,13 +92,19 @@ class SolverParameters(Strict):
     static_equilibrium: bool = True
     """solve for static equilibrium before the dynamic run"""
     output_period: Annotated[Time, Field(gt=0.0)] = 0.01
-    """spacing of the recorded channels [s]"""
+    """spacing of the recorded channels [s], rounded to a whole number of steps"""
     stop: StopCondition | None = None
     """end the run once the vehicle has stood still; end_time is then the time limit"""
     coupling: Literal["implicit", "explicit"] = "implicit"
     """how force elements computed by vehdyn (the tyres) enter Exudyn's step: 'implicit'
     evaluates them at every Newton iteration (accurate at 4-5 ms steps), 'explicit' once at
     the start of each step (the reference; needs about 1 ms)"""
+
+    @property
+    def recorded_period(self) -> float:
+        """The output period rounded to a whole number of steps [s]: samples fall at the
+        start of a step, so a period between two multiples would space them unevenly."""
+        return max(1, round(self.output_period / self.step)) * self.step
 
     @model_validator(mode="after")
     def _sizes(self):

@@ -35,10 +35,13 @@ class DriverInputs(NamedTuple):
 
 
 class Driver(Protocol):
-    """Anything that maps the vehicle state to driver inputs, once per time step."""
+    """Anything that maps the vehicle state to driver inputs, once per sample period."""
 
     steering_mode: str
     """'angle' or 'torque'"""
+    period: float
+    """time between two calls, the inputs held in between [s]"""
 
     def __call__(self, state: VehicleState, dt: float) -> DriverInputs:
-        """Inputs for the step that starts at state.time, of length dt [s]."""
+        """Inputs held over the dt [s] that ends at state.time (the state is the one at the
+        start of that interval)."""

@@ -4,11 +4,12 @@ scenario's speed controller."""
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
+from typing import Annotated, Literal
 
-from pydantic import model_validator
+from pydantic import Field, model_validator
 
 from ..config import Strict
+from ..units import Time
 from .inputs import DriverInputs, VehicleState
 from .path_follower import PathFollower, PathFollowing
 from .signals import AngleSignal, PedalSignal, TorqueSignal
@@ -28,6 +29,10 @@ class DriverSpec(Strict):
     """closed-loop steering on a reference path (angle mode)"""
     throttle: PedalSignal = PedalSignal()
     brake: PedalSignal = PedalSignal()
+    sample_period: Annotated[Time, Field(gt=0.0, le=1.0)] = 0.004
+    """the driver acts at this period and holds his inputs in between (rounded to a whole
+    number of solver steps, at least one) [s]: a property of the driver, not of the solver,
+    so that a finer step changes the integration error only"""
 
     @model_validator(mode="after")
     def _one_steering_source(self):
@@ -55,17 +60,19 @@ class DriverRun:
 
     Args:
         spec: the driver; speed_control: the scenario's speed controller (or None)
-        view: what the driver knows of the vehicle; step: time step [s]
+        view: what the driver knows of the vehicle; step: the solver's time step [s]
     """
 
     def __init__(self, spec: DriverSpec, speed_control: SpeedControl | None,
                  view: DriverView, step: float):
+        self.period = max(1, round(spec.sample_period / step)) * step
+        """time between two actions of the driver: a whole number of steps [s]"""
         self.spec = spec
         self.speed_control = speed_control
         self.steering_mode = spec.steering_mode
         self._speed = PISpeedController(speed_control) if speed_control else None
         self.lateral = (PathFollower(spec.path_following, view.wheelbase, view.footprint,
-                                     step, view.model) if spec.path_following else None)
+                                     self.period, view.model) if spec.path_following else None)
         self.distance = 0.0
 
     @property
