@@ -31,7 +31,7 @@ def clearance(args: tuple[str, list[str], tuple[float, float, float]]) -> float:
     from vehdyn.simulation import run
 
     scenario, extra, values = args
-    sets = [f"{KEY}{k}={float(v)!r}" for k, v in zip(NAMES, values)]
+    sets = [f"{KEY}{k}={float(v)!r}" for k, v in zip(NAMES, values, strict=True)]
     try:
         with quiet_exudyn():
             kpis = run(scenario, [*extra, *sets]).kpis
@@ -57,15 +57,15 @@ def main() -> None:
     with ProcessPoolExecutor(args.jobs) as pool:
         scores = list(pool.map(clearance, [(args.scenario, args.extra, g) for g in grid]))
     best = grid[int(np.argmax(scores))]
-    print(f"grid best: {dict(zip(NAMES, best))} clearance {max(scores):.4f} m")
+    print(f"grid best: {dict(zip(NAMES, best, strict=True))} clearance {max(scores):.4f} m")
     result = minimize(lambda x: -clearance((args.scenario, args.extra, tuple(x))), best,
                       method="Nelder-Mead", options={"maxfev": 40, "xatol": 1e-3, "fatol": 1e-4,
                                                      "initial_simplex": [
                                                          best, np.add(best, (0.01, 0, 0)),
                                                          np.add(best, (0, 0.01, 0)),
                                                          np.add(best, (0, 0, 1.0))]})
-    print(f"best: {dict(zip(NAMES, np.round(result.x, 4)))} clearance {-result.fun:.4f} m "
-          f"({result.nfev} runs)")
+    best = dict(zip(NAMES, np.round(result.x, 4), strict=True))
+    print(f"best: {best} clearance {-result.fun:.4f} m ({result.nfev} runs)")
 
 
 if __name__ == "__main__":
