@@ -12,7 +12,7 @@ pytestmark = pytest.mark.slow
 
 # yaw inertia below Ixx + Iyy = 3059 kg*m^2 (a rigid body needs it)
 TRUE = {"model.steering.pinion_radius": 0.0112, "model.chassis.inertia.2": 2450.0}
-RUN = ["solver.step=0.002", "solver.end_time=4", "driver.steering.start=1.0"]
+RUN = ["solver.end_time=4", "driver.steering.start=1.0"]
 
 
 def write_case(folder, noise):
