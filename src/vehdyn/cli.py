@@ -315,7 +315,7 @@ def _write_report(folder: Path | None, results, fit=None) -> None:
 
 @app.command("identify")
 def identify_case(
-        case: Annotated[str, typer.Argument(help="case name or folder with an [identify] table")],
+        case: Annotated[str, typer.Argument(help="case name or folder with an \\[identify] table")],
         report: ReportOption = None, quiet: QuietOption = False) -> None:
     """Fit the case's parameters (least squares) on its training window; print estimates
     with 95 % confidence intervals and the scores on the held-out window; exit 1 when the

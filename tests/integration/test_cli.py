@@ -127,3 +127,9 @@ def test_solver_failure_saves_the_partial_result(tmp_path):
     ds = xr.open_dataset(out, engine="h5netcdf")
     assert ds.attrs["complete"] == 0
     assert 0.0 < ds["time"].values[-1] < 20.0
+
+
+def test_help_keeps_the_table_names_in_brackets():
+    """Rich markup would eat '[identify]' (it reads it as a style tag)."""
+    res = invoke("identify", "--help")
+    assert res.exit_code == 0 and "[identify] table" in res.stdout
