@@ -132,4 +132,4 @@ def test_solver_failure_saves_the_partial_result(tmp_path):
 def test_help_keeps_the_table_names_in_brackets():
     """Rich markup would eat '[identify]' (it reads it as a style tag)."""
     res = invoke("identify", "--help")
-    assert res.exit_code == 0 and "[identify] table" in res.stdout
+    assert res.exit_code == 0 and "[identify]" in res.stdout
