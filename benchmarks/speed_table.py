@@ -123,13 +123,25 @@ def identify(runs: int, extra: list[str]) -> list[tuple]:
 REPLAY = """kind = "car"
 name = "racetrack_replay_275s"
 model = "sedan"
-[driver]
-steering = {{ shape = "table", table = {{ file = "{data}", column = "road_wheel_angle_rad",
-             time_column = "time_s", time_from_first_row = true, scale = 16.8 }} }}
+[driver.steering]
+shape = "table"
+[driver.steering.table]
+file = "{data}"
+column = "road_wheel_angle_rad"
+unit = "rad"
+time_column = "time_s"
+time_from_first_row = true
+scale = 16.8
 [speed_control]
 speed = 0.0
-profile = {{ shape = "table", table = {{ file = "{data}", column = "vx_mps",
-            time_column = "time_s", time_from_first_row = true }} }}
+[speed_control.profile]
+shape = "table"
+[speed_control.profile.table]
+file = "{data}"
+column = "vx_mps"
+unit = "m/s"
+time_column = "time_s"
+time_from_first_row = true
 [solver]
 end_time = "275 s"
 """
@@ -154,7 +166,7 @@ def memory(runs: int, extra: list[str]) -> list[tuple]:
     peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0  # kB -> MB
     status = "complete" if done.returncode == 0 else done.stderr.strip().splitlines()[-1][:80]
     return [("275 s replay: peak resident memory", f"{peak:.0f} MB ({wall:.0f} s, {status})",
-             "< 1 GB", _ok(peak < 1024.0))]
+             "< 1 GB", _ok(peak < 1024.0 and done.returncode == 0))]
 
 
 def suite(runs: int, extra: list[str]) -> list[tuple]:
