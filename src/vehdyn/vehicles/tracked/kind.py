@@ -7,7 +7,6 @@ from ...errors import InputError
 from ...vehicle_kind import BuildContext
 from .kpis import KPI_UNITS, tracked_kpis
 from .params import TrackedVehicleParameters
-from .plots import plot_tracked
 from .vehicle import TrackedVehicleRun
 
 
@@ -40,4 +39,8 @@ class TrackedKind:
         return kpis, dict(KPI_UNITS), notes
 
     def plot(self, result, path) -> None:
+        # imported here: the figure's PSD needs scipy.signal, about 0.5 s to import, which a
+        # run without a plot should not pay
+        from .plots import plot_tracked
+
         plot_tracked(result, path)
