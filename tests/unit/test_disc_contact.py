@@ -117,3 +117,16 @@ def test_profile_heights():
     np.testing.assert_allclose(prof.height([0.0, 1.2, 1.4, 2.0, 2.6, 3.0]),
                                [0.0, 0.15, 0.3, 0.3, 0.15, 0.0], atol=1e-12)
     assert profile.step(0.0, 0.2).height([0.0])[0] == pytest.approx(0.2)
+
+
+def test_damping_grows_in_with_penetration_so_landing_has_no_force_jump():
+    """A wheel landing at 1.5 m/s: the force rises continuously from zero at first touch (the
+    damping's share grows over the first damping_ramp of penetration), to the full spring
+    plus damper beyond it."""
+    c = contact(profile.flat())
+    ramp = c.parameters.damping_ramp
+    touch = c.forces(*at(1.0, R - 1e-7, vz=-1.5)).force[0, 2]
+    assert touch == pytest.approx(K * 1e-7 + C * 1.5 * 1e-7 / ramp)
+    assert touch < 10.0  # against C * 1.5 = 15 kN without the ramp
+    deep = c.forces(*at(1.0, R - 2 * ramp, vz=-1.5)).force[0, 2]
+    assert deep == pytest.approx(K * 2 * ramp + C * 1.5)

@@ -13,7 +13,11 @@ so the force stays continuous as the wheel rolls over an edge: the edge pushes t
 back, with the direction turning smoothly. At a concave corner (foot of a step) both faces push.
 
 Per feature the normal force is a radial spring-damper, never pulling:
-``f_n = max(0, k * p + d * dp/dt)`` with penetration p [m]. Tangential forces (rolling resistance
+``f_n = max(0, k * p + d * w(p) * dp/dt)`` with penetration p [m]; the damping grows in over
+the first ``damping_ramp`` of penetration, ``w(p) = min(1, p / damping_ramp)``, so that the
+force is continuous when contact is made (a wheel landing at speed would otherwise see the
+full ``d * dp/dt`` at zero penetration: a force jump on which an implicit step's Newton
+iteration can cycle without converging). Tangential forces (rolling resistance
 along the profile, lateral grip across it) are proportional to f_n with a regularised sign
 ``tanh(v / v_eps)`` so that they vanish smoothly at rest.
 """
@@ -56,6 +60,7 @@ class DiscContactParameters:
         rolling_resistance: coefficient of motion resistance along the profile [-]
         lateral_friction: coefficient of lateral resistance across the profile [-]
         velocity_regularisation: sliding speed at which friction reaches 76 % (tanh(1)) [m/s]
+        damping_ramp: penetration over which the damping grows to its full value [m]
     """
 
     radius: np.ndarray
@@ -64,6 +69,7 @@ class DiscContactParameters:
     rolling_resistance: np.ndarray
     lateral_friction: np.ndarray
     velocity_regularisation: float = 0.02
+    damping_ramp: float = 1e-3
 
 
 class DiscGroundContact:
@@ -126,7 +132,8 @@ class DiscGroundContact:
         nz = np.concatenate([self._nz, nvz], axis=1)
         pen = np.concatenate([pen_s, pen_v], axis=1)
         rate = np.concatenate([np.broadcast_to(rate_s, pen_s.shape), rate_v], axis=1)
-        fn = np.maximum(0.0, self._k * pen + self._c * rate)
+        ramp = np.clip(pen / self.parameters.damping_ramp, 0.0, 1.0)
+        fn = np.maximum(0.0, self._k * pen + self._c * ramp * rate)
         fn[pen <= 0.0] = 0.0
         v_eps = self.parameters.velocity_regularisation
 
@@ -139,15 +146,19 @@ class DiscGroundContact:
         force[:, 0] = (fn * nx - fr * nz).sum(axis=1)
         force[:, 1] = -self._mu_y * fn_total * slide
         force[:, 2] = (fn * nz + fr * nx).sum(axis=1)
-        # tangent matrices: k (resp. c) times the sum of n n^T over the pressed features
+        # tangent matrices: k (resp. c w(p)) times the sum of n n^T over the pressed features
         on = fn > 0.0
-        nxo, nzo = nx * on, nz * on
+        nxo, nzo, wo = nx * on, nz * on, ramp * on
         stiffness = np.zeros((n, 3, 3))
         stiffness[:, 0, 0] = (nxo * nxo).sum(axis=1)
         stiffness[:, 0, 2] = (nxo * nzo).sum(axis=1)
         stiffness[:, 2, 2] = (nzo * nzo).sum(axis=1)
         stiffness[:, 2, 0] = stiffness[:, 0, 2]
-        damping = stiffness * self._c[:, :, None]
+        damping = np.zeros((n, 3, 3))
+        damping[:, 0, 0] = (wo * nxo * nxo).sum(axis=1)
+        damping[:, 0, 2] = damping[:, 2, 0] = (wo * nxo * nzo).sum(axis=1)
+        damping[:, 2, 2] = (wo * nzo * nzo).sum(axis=1)
+        damping *= self._c[:, :, None]
         stiffness *= self._k[:, :, None]
         damping[:, 1, 1] = self._mu_y * fn_total / v_eps
         return ContactResult(force, fn_total, pen.max(axis=1), stiffness, damping)
