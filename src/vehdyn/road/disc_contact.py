@@ -37,8 +37,9 @@ class ContactResult(NamedTuple):
         force: ground force on each wheel centre (n, 3) [N], global
         normal_force: sum of normal force magnitudes (n,) [N]
         penetration: largest penetration (n,) [m]
-        tangent_stiffness: d(force)/d(centre) on the x and z diagonal (n, 2) [N/m]
-        tangent_damping: d(force)/d(velocity) on the x, y, z diagonal at zero sliding (n, 3)
+        tangent_stiffness: -d(force)/d(centre) in the x-z plane (n, 3, 3) [N/m], the normal
+            directions held fixed
+        tangent_damping: -d(force)/d(velocity) (n, 3, 3) at zero sliding
             [N*s/m]
     """
 
@@ -146,20 +147,18 @@ class DiscGroundContact:
         force[:, 0] = (fn * nx - fr * nz).sum(axis=1)
         force[:, 1] = -self._mu_y * fn_total * slide
         force[:, 2] = (fn * nz + fr * nx).sum(axis=1)
-        # tangent matrices: k (resp. c w(p)) times the sum of n n^T over the pressed features
+        # tangent matrices: the sum of df_n/dp n n^T (resp. c w(p) n n^T) over the pressed
+        # features; inside the ramp df_n/dp has the damping's growth too (not below zero)
         on = fn > 0.0
-        nxo, nzo, wo = nx * on, nz * on, ramp * on
+        growth = np.maximum(self._k + self._c * rate / self.parameters.damping_ramp, 0.0)
+        k_eff = np.where(pen < self.parameters.damping_ramp, growth, self._k) * on
+        c_eff = self._c * ramp * on
         stiffness = np.zeros((n, 3, 3))
-        stiffness[:, 0, 0] = (nxo * nxo).sum(axis=1)
-        stiffness[:, 0, 2] = (nxo * nzo).sum(axis=1)
-        stiffness[:, 2, 2] = (nzo * nzo).sum(axis=1)
-        stiffness[:, 2, 0] = stiffness[:, 0, 2]
         damping = np.zeros((n, 3, 3))
-        damping[:, 0, 0] = (wo * nxo * nxo).sum(axis=1)
-        damping[:, 0, 2] = damping[:, 2, 0] = (wo * nxo * nzo).sum(axis=1)
-        damping[:, 2, 2] = (wo * nzo * nzo).sum(axis=1)
-        damping *= self._c[:, :, None]
-        stiffness *= self._k[:, :, None]
+        for out, weight in ((stiffness, k_eff), (damping, c_eff)):
+            out[:, 0, 0] = (weight * nx * nx).sum(axis=1)
+            out[:, 0, 2] = out[:, 2, 0] = (weight * nx * nz).sum(axis=1)
+            out[:, 2, 2] = (weight * nz * nz).sum(axis=1)
         damping[:, 1, 1] = self._mu_y * fn_total / v_eps
         return ContactResult(force, fn_total, pen.max(axis=1), stiffness, damping)
 

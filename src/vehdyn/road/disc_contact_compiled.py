@@ -36,7 +36,7 @@ FORCE, NORMAL_FORCE, PENETRATION = 0, 3, 4
 """ground force on the wheel centre (3 columns) [N], sum of normal forces [N], largest
 penetration [m]"""
 K_XX, K_XZ, K_ZZ = 5, 6, 7
-"""tangent stiffness -dF/dx in the x-z plane [N/m] (k times the sum of n n^T)"""
+"""tangent stiffness -dF/dx in the x-z plane [N/m] (the sum of df_n/dp n n^T)"""
 D_XX, D_XZ, D_ZZ, D_YY = 8, 9, 10, 11
 """tangent damping -dF/dv [N*s/m] (c w(p) times the sum of n n^T; lateral friction at zero
 slip)"""
@@ -63,22 +63,24 @@ def pack(contact: DiscGroundContact) -> tuple[np.ndarray, np.ndarray, float]:
 
 @jit
 def _feature(row, k, c, rr, v_eps, ramp, nx, nz, pen, rate, vx, vz):
-    """Add one feature's normal and rolling-resistance force and its tangents to `row` (the
-    k and c factors of the tangents are applied in `wheel`)."""
+    """Add one feature's normal and rolling-resistance force and its tangents to `row`."""
     w = min(max(pen / ramp, 0.0), 1.0)
     fn = k * pen + c * w * rate
     if pen <= 0.0 or fn <= 0.0:
         return
+    # df_n/dp: the spring, and inside the ramp the damping's growth (not below zero)
+    stiffness = max(k + c * rate / ramp, 0.0) if pen < ramp else k
+    damping = c * w
     fr = rr * fn * math.tanh((vx * nz - vz * nx) / v_eps)
     row[FORCE] += fn * nx - fr * nz
     row[FORCE + 2] += fn * nz + fr * nx
     row[NORMAL_FORCE] += fn
-    row[K_XX] += nx * nx
-    row[K_XZ] += nx * nz
-    row[K_ZZ] += nz * nz
-    row[D_XX] += w * nx * nx
-    row[D_XZ] += w * nx * nz
-    row[D_ZZ] += w * nz * nz
+    row[K_XX] += stiffness * nx * nx
+    row[K_XZ] += stiffness * nx * nz
+    row[K_ZZ] += stiffness * nz * nz
+    row[D_XX] += damping * nx * nx
+    row[D_XZ] += damping * nx * nz
+    row[D_ZZ] += damping * nz * nz
 
 
 @jit
@@ -115,12 +117,6 @@ def wheel(geometry, law, v_eps, cx, cz, vx, vy, vz, row):
         pen_max = max(pen_max, pen)
     row[FORCE + 1] = -law[L_MU_Y] * row[NORMAL_FORCE] * math.tanh(vy / v_eps)
     row[PENETRATION] = pen_max
-    row[D_XX] *= c
-    row[D_XZ] *= c
-    row[D_ZZ] *= c
-    row[K_XX] *= k
-    row[K_XZ] *= k
-    row[K_ZZ] *= k
     row[D_YY] = law[L_MU_Y] * row[NORMAL_FORCE] / v_eps
 
 
