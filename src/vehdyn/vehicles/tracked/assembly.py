@@ -13,17 +13,20 @@ With the tracks omitted, two substitutes stand in for them:
   and track grip); it carries no load on level ground and is switched off for the dynamic run;
 - in the dynamic run, Coulomb friction at each road-wheel contact (lateral resistance of the
   track and its motion resistance, see road.disc_contact) and a drive force on the hull.
+
+The dynamic ground contact itself (tracked.contact, inside Newton) is added by the runtime
+(tracked.vehicle) once the road under each wheel is known.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 from exudyn.itemInterface import (
     CoordinateSpringDamper,
     LoadForceVector,
-    MarkerBodyPosition,
     MarkerBodyRigid,
     MarkerNodeCoordinate,
     NodePointGround,
@@ -43,9 +46,11 @@ from ...core.assembly import (
     add_rigid_body,
     body_inertia,
 )
-from ...core.ground_springs import GroundSprings
 from ...road.disc_contact import DiscContactParameters
 from .params import TrackedVehicleParameters
+
+if TYPE_CHECKING:
+    from .contact import ImplicitDiscContact
 
 SIDES = (("L", 1.0), ("R", -1.0))
 
@@ -116,10 +121,10 @@ class TrackedVehicle:
     """vehicle-frame origin at design, global [m]"""
     static_restraint: int
     static_springs: list[int]
-    wheel_loads: list[int]
-    contact_springs: GroundSprings
     drive_load: int
     keep_alive: list = field(default_factory=list)
+    contact: ImplicitDiscContact | None = None
+    """the dynamic ground contact (set by the runtime before Assemble)"""
 
     @property
     def bodies(self) -> list[Body]:
@@ -138,11 +143,13 @@ class TrackedVehicle:
             velocity_regularisation=c.velocity_regularisation)
 
     def set_static_mode(self, mbs, static: bool) -> None:
-        """Switch between static solve (restraint, vertical ground springs) and dynamic run."""
+        """Switch between static solve (restraint, vertical ground springs) and dynamic run
+        (the ground contact)."""
         mbs.SetObjectParameter(self.static_restraint, "activeConnector", static)
         for s in self.static_springs:
             mbs.SetObjectParameter(s, "activeConnector", static)
-        self.contact_springs.set_active(mbs, not static)
+        if self.contact is not None:
+            self.contact.active = not static
 
 
 def _bar_characteristics(p: TrackedVehicleParameters, geometry: StationGeometry, load: float,
@@ -215,19 +222,13 @@ def build_tracked_vehicle(mbs, p: TrackedVehicleParameters, gravity: float,
                                   name="static_restraint")
     heights = np.zeros(len(stations)) if ground_heights is None else np.asarray(ground_heights)
     springs = _static_ground_springs(mbs, stations, p, heights)
-    wheel_markers = [mbs.AddMarker(MarkerBodyPosition(bodyNumber=s.arm.body)) for s in stations]
-    wheel_loads = [mbs.AddLoad(LoadForceVector(markerNumber=m, loadVector=[0.0, 0.0, 0.0]))
-                   for m in wheel_markers]
-    contact_springs = GroundSprings(mbs, ground, [s.arm.body for s in stations],
-                                    [s.arm.position for s in stations])
     # drive force: along the hull x axis at ground level below the CG (where the tracks push)
     drive_point = [cg[0] - hull_cg[0], cg[1] - hull_cg[1], -hull_cg[2]]
     drive = mbs.AddLoad(LoadForceVector(
         markerNumber=mbs.AddMarker(MarkerBodyRigid(bodyNumber=hull.body,
                                                    localPosition=drive_point)),
         loadVector=[0.0, 0.0, 0.0], bodyFixed=True))
-    return TrackedVehicle(p, hull, stations, loads, cg, origin, restraint, springs, wheel_loads,
-                          contact_springs, drive, keep)
+    return TrackedVehicle(p, hull, stations, loads, cg, origin, restraint, springs, drive, keep)
 
 
 def _static_ground_springs(mbs, stations, p, heights) -> list[int]:

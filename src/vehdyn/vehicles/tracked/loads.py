@@ -1,12 +1,10 @@
-"""Per-step loads of a tracked vehicle: road-wheel contact and the drive force.
+"""Per-step loads of a tracked vehicle: the drive force, and the road-wheel contact forces at
+the step's start for the records.
 
-All wheel contacts are evaluated in one vectorised call per time step and linearised
-implicitly about the state at the start of the step with core.ground_springs (tangent
-stiffness 3x3, coupled in x-z on a flank). A purely explicit load limited the step to about
-2 ms with the 20 Hz wheel-hop mode and, with only the diagonal of the stiffness, converged to
-first order on the obstacle flanks; the full linearisation runs at 5 ms with the KPIs within
-1 % of 2.5 ms. The drive force is the driver's demand (throttle minus brake) times the drive's
-largest force, along the hull's x axis.
+The contact itself acts inside Exudyn's Newton iterations (tracked.contact); here it is only
+evaluated once per step, at the state the step starts from, for the recorded wheel forces.
+The drive force is the driver's demand (throttle minus brake) times the drive's largest force,
+along the hull's x axis.
 """
 
 from __future__ import annotations
@@ -15,8 +13,9 @@ import numpy as np
 
 from ...core.assembly import TRANSLATION
 from ...driver.inputs import DriverInputs
-from ...road.disc_contact import DiscGroundContact
+from ...road import disc_contact_compiled as C
 from .assembly import TrackedVehicle
+from .contact import ImplicitDiscContact
 
 
 class TrackedLoads:
@@ -28,7 +27,7 @@ class TrackedLoads:
         contact: ground contact of all wheels, station order
     """
 
-    def __init__(self, mbs, vehicle: TrackedVehicle, contact: DiscGroundContact):
+    def __init__(self, mbs, vehicle: TrackedVehicle, contact: ImplicitDiscContact):
         self.handles = vehicle
         self.contact = contact
         idx = np.array([mbs.GetNodeODE2Index(s.arm.node) for s in vehicle.stations])
@@ -45,15 +44,10 @@ class TrackedLoads:
             v[self._wheel_idx].reshape(n, 3)
 
     def apply(self, mbs, q: np.ndarray, v: np.ndarray, inputs: DriverInputs) -> None:
-        """Evaluate contact and drive at state (q, v) and write the load vectors."""
-        pos, vel = self.wheel_states(q, v)
-        c = self.contact.forces(pos, vel)
-        self.wheel_force, self.normal_force = c.force, c.normal_force
-        springs = self.handles.contact_springs
-        springs.update(mbs, c.tangent_stiffness, c.tangent_damping, pos)
-        explicit = c.force + springs.load_correction(pos, vel)
-        for load, f in zip(self.handles.wheel_loads, explicit.tolist(), strict=True):
-            mbs.SetLoadParameter(load, "loadVector", f)
+        """Evaluate the contact at state (q, v) (records) and write the drive force."""
+        rows = self.contact.evaluate(*self.wheel_states(q, v))
+        self.wheel_force = rows[:, C.FORCE:C.FORCE + 3]
+        self.normal_force = rows[:, C.NORMAL_FORCE]
         demand = inputs.throttle - inputs.brake
         self.drive_force = self.handles.params.drive.max_force * demand
         mbs.SetLoadParameter(self.handles.drive_load, "loadVector", [self.drive_force, 0.0, 0.0])

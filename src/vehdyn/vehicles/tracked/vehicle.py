@@ -19,6 +19,7 @@ from ...road.profile import stacked_segments
 from ...vehicle_kind import BuildContext, Channels
 from .assembly import build_tracked_vehicle, station_names, wheel_positions_xy
 from .channels import tracked_channels
+from .contact import ImplicitDiscContact
 from .info import tracked_info
 from .loads import TrackedLoads
 from .params import TrackedVehicleParameters
@@ -39,6 +40,10 @@ class TrackedVehicleRun:
         self.handles = build_tracked_vehicle(context.mbs, params, context.gravity, heights)
         self.contact = DiscGroundContact(stacked_segments(profiles),
                                          self.handles.contact_parameters())
+        stations = self.handles.stations
+        self.handles.contact = ImplicitDiscContact(
+            context.mbs, [s.arm.node for s in stations],
+            np.array([s.arm.position for s in stations]), self.contact)
         self.bodies = self.handles.bodies
         self.record_shapes = {"wheel.force": (len(self.handles.stations), 3),
                               "drive.force": ()}
@@ -47,7 +52,7 @@ class TrackedVehicleRun:
         self.loads: TrackedLoads | None = None
 
     def bind(self, mbs) -> None:
-        self.loads = TrackedLoads(mbs, self.handles, self.contact)
+        self.loads = TrackedLoads(mbs, self.handles, self.handles.contact)
         self._hull = int(mbs.GetNodeODE2Index(self.handles.hull.node))
 
     def set_static_mode(self, mbs, static: bool) -> None:
@@ -62,7 +67,7 @@ class TrackedVehicleRun:
         q = mbs.systemData.GetODE2Coordinates()
         v = np.zeros_like(q)
         pos, vel = self.loads.wheel_states(q, v)
-        return self.loads.contact.forces(pos, vel).normal_force
+        return self.contact.forces(pos, vel).normal_force
 
     def info(self, mbs, dae: DaeReport, static_wheel_loads) -> dict:
         return {**tracked_info(mbs, self.handles, dae),
