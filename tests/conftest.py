@@ -51,7 +51,7 @@ def _writes_no_solution_file(request):
 
 @pytest.fixture(scope="session")
 def obstacle_run():
-    """The shipped PT-91 obstacle crossing (20 s at the shipped 5 ms step)."""
+    """The shipped PT-91 obstacle crossing (20 s at the shipped step)."""
     import vehdyn
 
     return vehdyn.run("pt91_obstacle_right")
