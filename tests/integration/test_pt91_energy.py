@@ -22,7 +22,7 @@ def _energy_variation(extra):
 
 def test_energy_is_conserved_with_tight_newton_tolerance():
     """Generalized-alpha with spectral radius 1 is the trapezoidal rule: it conserves the
-    energy of a linear undamped system exactly; the contact is linearised implicitly and the
+    energy of a linear undamped system exactly; the contact acts inside Newton and the
     nonlinearity here is only the rigid-body kinematics. Tolerance: 0.1 % of the oscillation
     energy over 3 s (~3 bounce periods); measured 8e-5."""
     variation, result = _energy_variation(["solver.relative_tolerance=1e-8"])

@@ -100,3 +100,18 @@ def test_result_psd_has_units_and_frequency_axis(obstacle_run):
     assert psd.attrs["units"] == "(m)^2/Hz" and psd["frequency"].attrs["units"] == "Hz"
     assert psd["frequency"].values[-1] == pytest.approx(50.0)  # Nyquist of the 10 ms output
     assert np.all(psd.values >= 0.0)
+
+
+@pytest.mark.slow
+def test_stops_switched_off_far_from_their_knots_change_nothing(obstacle_run, monkeypatch):
+    """tracked.loads.StopSwitch evaluates each bump/rebound stop only near its knots, where
+    its torque can be non-zero: the run equals one with every stop evaluated throughout, to
+    the last digit. The stops do act in this run (the peak travel reaches the bump stop)."""
+    import vehdyn
+    from vehdyn.vehicles.tracked import loads
+
+    monkeypatch.setattr(loads.StopSwitch, "update", lambda self, mbs: None)  # all stay on
+    every_stop = vehdyn.run("pt91_obstacle_right")
+    for name in ("hull.z", "hull.pitch", "hull.az", "wheel_R3.z_rel", "wheel_R3.fz"):
+        np.testing.assert_array_equal(obstacle_run[name].values, every_stop[name].values)
+    assert obstacle_run.kpis["peak_wheel_travel"] > 0.20  # past the bump stop's 0.20 m

@@ -150,6 +150,10 @@ class TrackedVehicle:
             mbs.SetObjectParameter(s, "activeConnector", static)
         if self.contact is not None:
             self.contact.active = not static
+        if static:  # every stop on (the dynamic run switches them, tracked.loads.StopSwitch)
+            for station in self.stations:
+                for item in station.bar[1:]:
+                    mbs.SetObjectParameter(item, "activeConnector", True)
 
 
 def _bar_characteristics(p: TrackedVehicleParameters, geometry: StationGeometry, load: float,

@@ -1,14 +1,21 @@
-"""Per-step loads of a tracked vehicle: the drive force, and the road-wheel contact forces at
-the step's start for the records.
+"""Per-step loads of a tracked vehicle: the drive force, the road-wheel contact forces at the
+step's start for the records, and which bump and rebound stops Exudyn evaluates.
 
 The contact itself acts inside Exudyn's Newton iterations (tracked.contact); here it is only
 evaluated once per step, at the state the step starts from, for the recorded wheel forces.
 The drive force is the driver's demand (throttle minus brake) times the drive's largest force,
 along the hull's x axis.
+
+The stops (a symbolic-function torsional spring per station, core.assembly.add_rsda) give no
+torque between their knots, where the arms spend nearly all their time, yet cost about 1 us
+per station at every Newton residual: a quarter of Exudyn's force evaluation. StopSwitch turns
+each one off while its arm is far from both knots (more than the margin below) and on again
+before it can reach one, so the torque Exudyn sees is the same.
 """
 
 from __future__ import annotations
 
+import exudyn as exu
 import numpy as np
 
 from ...core.assembly import TRANSLATION
@@ -16,6 +23,46 @@ from ...driver.inputs import DriverInputs
 from ...road import disc_contact_compiled as C
 from .assembly import TrackedVehicle
 from .contact import ImplicitDiscContact
+
+STOP_MARGIN = 0.05
+"""arm rotation from a stop's knot within which the stop is evaluated, besides three times the
+arm's rotation over the last step [rad]"""
+
+
+class StopSwitch:
+    """The stop connectors of the stations whose torsion bar is linear (their nonlinear
+    connector then holds only the stops), switched on near a knot only.
+
+    Args:
+        stations: the built stations (RoadWheelStation)
+    """
+
+    def __init__(self, stations):
+        chosen = [s for s in stations if len(s.bar) > 1 and not s.bar_characteristic.ramps]
+        self.items = [s.bar[1] for s in chosen]
+        self.rotation_items = [s.bar[0] for s in chosen]  # same axis and rotation
+        knots = [[knot for knot, _, side in s.stops.ramps] for s in chosen]
+        self.upper = np.array([max(k) for k in knots])
+        self.lower = np.array([min(k) for k in knots])
+        self.active = np.ones(len(chosen), bool)
+        self._previous: np.ndarray | None = None
+
+    def reset(self) -> None:
+        """The next update writes every stop (all were switched on for a static solve)."""
+        self._previous = None
+
+    def update(self, mbs) -> None:
+        """Switch each stop on when its arm is within the margin of a knot, else off."""
+        if not self.items:
+            return
+        rotation = np.array([mbs.GetObjectOutput(i, exu.OutputVariableType.Rotation)
+                             for i in self.rotation_items])
+        first = self._previous is None
+        margin = STOP_MARGIN + (np.inf if first else 3.0 * np.abs(rotation - self._previous))
+        near = (rotation > self.upper - margin) | (rotation < self.lower + margin)
+        for i in np.flatnonzero(near != self.active) if not first else range(len(near)):
+            mbs.SetObjectParameter(self.items[i], "activeConnector", bool(near[i]))
+        self.active, self._previous = near, rotation
 
 
 class TrackedLoads:
@@ -36,6 +83,7 @@ class TrackedLoads:
         self.wheel_force = np.zeros((len(idx), 3))
         self.normal_force = np.zeros(len(idx))
         self.drive_force = 0.0
+        self.stops = StopSwitch(vehicle.stations)
 
     def wheel_states(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Wheel-centre positions and velocities (n, 3) [m, m/s] from the ODE2 state."""
@@ -44,7 +92,9 @@ class TrackedLoads:
             v[self._wheel_idx].reshape(n, 3)
 
     def apply(self, mbs, q: np.ndarray, v: np.ndarray, inputs: DriverInputs) -> None:
-        """Evaluate the contact at state (q, v) (records) and write the drive force."""
+        """Evaluate the contact at state (q, v) (records), write the drive force and switch
+        the stops."""
+        self.stops.update(mbs)
         rows = self.contact.evaluate(*self.wheel_states(q, v))
         self.wheel_force = rows[:, C.FORCE:C.FORCE + 3]
         self.normal_force = rows[:, C.NORMAL_FORCE]

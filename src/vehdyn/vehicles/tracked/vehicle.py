@@ -57,6 +57,8 @@ class TrackedVehicleRun:
 
     def set_static_mode(self, mbs, static: bool) -> None:
         self.handles.set_static_mode(mbs, static)
+        if self.loads is not None:
+            self.loads.stops.reset()
 
     def trim(self, mbs) -> bool:
         return False  # the torsion bars are preloaded for the design state already
