@@ -11,6 +11,11 @@ torque between their knots, where the arms spend nearly all their time, yet cost
 per station at every Newton residual: a quarter of Exudyn's force evaluation. StopSwitch turns
 each one off while its arm is far from both knots (more than the margin below) and on again
 before it can reach one, so the torque Exudyn sees is the same.
+
+JacobianRefresh asks Exudyn's modified Newton for a new Jacobian when its last one is
+JACOBIAN_REFRESH_STEPS old. Exudyn keeps a Jacobian as long as the iteration contracts by 0.5,
+so one taken at a wheel's impact (the damping ramp's stiffness, a stop on) stays in use long
+after: past the obstacle every step took 3 iterations on level ground, 1.3 with a fresh one.
 """
 
 from __future__ import annotations
@@ -65,6 +70,35 @@ class StopSwitch:
         self.active, self._previous = near, rotation
 
 
+JACOBIAN_REFRESH_STEPS = 50
+"""steps after Exudyn's last Jacobian update at which the next is requested [-] (at 10 ms:
+3.57 -> 2.44 Newton iterations per step for 0.025 -> 0.042 Jacobian updates)"""
+
+
+class JacobianRefresh:
+    """Requests a Jacobian update from Exudyn's running dynamic solver (mbs.sys
+    ['dynamicSolver'], stored by SolveDynamic) when its Jacobian is `steps` steps old."""
+
+    def __init__(self, steps: int = JACOBIAN_REFRESH_STEPS):
+        self.steps = steps
+        self._count: int | None = None
+        self._age = 0
+
+    def update(self, mbs) -> None:
+        """Call once per step (pre-step)."""
+        solver = mbs.sys.get("dynamicSolver")
+        if solver is None:
+            return
+        count = solver.it.newtonJacobiCount
+        if count != self._count:  # Exudyn updated it (or a new run began)
+            self._count, self._age = count, 0
+            return
+        self._age += 1
+        if self._age >= self.steps:
+            solver.conv.jacobianUpdateRequested = True
+            self._age = 0
+
+
 class TrackedLoads:
     """Contact forces and drive force of a step.
 
@@ -84,6 +118,7 @@ class TrackedLoads:
         self.normal_force = np.zeros(len(idx))
         self.drive_force = 0.0
         self.stops = StopSwitch(vehicle.stations)
+        self.jacobian = JacobianRefresh()
 
     def wheel_states(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Wheel-centre positions and velocities (n, 3) [m, m/s] from the ODE2 state."""
@@ -92,9 +127,10 @@ class TrackedLoads:
             v[self._wheel_idx].reshape(n, 3)
 
     def apply(self, mbs, q: np.ndarray, v: np.ndarray, inputs: DriverInputs) -> None:
-        """Evaluate the contact at state (q, v) (records), write the drive force and switch
-        the stops."""
+        """Evaluate the contact at state (q, v) (records), write the drive force, switch the
+        stops and keep Newton's Jacobian fresh."""
         self.stops.update(mbs)
+        self.jacobian.update(mbs)
         rows = self.contact.evaluate(*self.wheel_states(q, v))
         self.wheel_force = rows[:, C.FORCE:C.FORCE + 3]
         self.normal_force = rows[:, C.NORMAL_FORCE]
