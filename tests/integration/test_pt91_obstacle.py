@@ -110,7 +110,7 @@ def test_stops_switched_off_far_from_their_knots_change_nothing(obstacle_run, mo
     import vehdyn
     from vehdyn.vehicles.tracked import loads
 
-    monkeypatch.setattr(loads.StopSwitch, "update", lambda self, mbs: None)  # all stay on
+    monkeypatch.setattr(loads.StopSwitch, "update", lambda self, mbs, q: None)  # all stay on
     every_stop = vehdyn.run("pt91_obstacle_right")
     for name in ("hull.z", "hull.pitch", "hull.az", "wheel_R3.z_rel", "wheel_R3.fz"):
         np.testing.assert_array_equal(obstacle_run[name].values, every_stop[name].values)

@@ -20,12 +20,12 @@ after: past the obstacle every step took 3 iterations on level ground, 1.3 with 
 
 from __future__ import annotations
 
-import exudyn as exu
 import numpy as np
 
 from ...core.assembly import TRANSLATION
 from ...driver.inputs import DriverInputs
 from ...road import disc_contact_compiled as C
+from . import compiled
 from .assembly import TrackedVehicle
 from .contact import ImplicitDiscContact
 
@@ -39,35 +39,41 @@ class StopSwitch:
     connector then holds only the stops), switched on near a knot only.
 
     Args:
-        stations: the built stations (RoadWheelStation)
+        mbs: Exudyn MainSystem, assembled
+        hull: the hull body; stations: the built stations (RoadWheelStation)
     """
 
-    def __init__(self, stations):
+    def __init__(self, mbs, hull, stations):
         chosen = [s for s in stations if len(s.bar) > 1 and not s.bar_characteristic.ramps]
         self.items = [s.bar[1] for s in chosen]
-        self.rotation_items = [s.bar[0] for s in chosen]  # same axis and rotation
+        self._hull = int(compiled.node_indices(mbs, [hull])[0])
+        self._arms = compiled.node_indices(mbs, [s.arm for s in chosen])
         knots = [[knot for knot, _, side in s.stops.ramps] for s in chosen]
         self.upper = np.array([max(k) for k in knots])
         self.lower = np.array([min(k) for k in knots])
         self.active = np.ones(len(chosen), bool)
-        self._previous: np.ndarray | None = None
+        self.rotation = np.zeros(len(chosen))
+        """arm rotations at the last update [rad]"""
+        self._near = np.ones(len(chosen), bool)
+        self._first = True
 
     def reset(self) -> None:
         """The next update writes every stop (all were switched on for a static solve)."""
-        self._previous = None
+        self._first = True
 
-    def update(self, mbs) -> None:
+    def update(self, mbs, q: np.ndarray) -> None:
         """Switch each stop on when its arm is within the margin of a knot, else off."""
         if not self.items:
             return
-        rotation = np.array([mbs.GetObjectOutput(i, exu.OutputVariableType.Rotation)
-                             for i in self.rotation_items])
-        first = self._previous is None
-        margin = STOP_MARGIN + (np.inf if first else 3.0 * np.abs(rotation - self._previous))
-        near = (rotation > self.upper - margin) | (rotation < self.lower + margin)
-        for i in np.flatnonzero(near != self.active) if not first else range(len(near)):
+        previous = self.rotation.copy()
+        compiled.arm_rotations(q, self._hull, self._arms, self.rotation)
+        near = compiled.stops_near(self.rotation, previous, self.lower, self.upper,
+                                   STOP_MARGIN, self._first, self._near)
+        changed = range(len(near)) if self._first else np.flatnonzero(near != self.active)
+        for i in changed:
             mbs.SetObjectParameter(self.items[i], "activeConnector", bool(near[i]))
-        self.active, self._previous = near, rotation
+        self.active[:] = near
+        self._first = False
 
 
 JACOBIAN_REFRESH_STEPS = 50
@@ -117,7 +123,7 @@ class TrackedLoads:
         self.wheel_force = np.zeros((len(idx), 3))
         self.normal_force = np.zeros(len(idx))
         self.drive_force = 0.0
-        self.stops = StopSwitch(vehicle.stations)
+        self.stops = StopSwitch(mbs, vehicle.hull, vehicle.stations)
         self.jacobian = JacobianRefresh()
 
     def wheel_states(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -129,7 +135,7 @@ class TrackedLoads:
     def apply(self, mbs, q: np.ndarray, v: np.ndarray, inputs: DriverInputs) -> None:
         """Evaluate the contact at state (q, v) (records), write the drive force, switch the
         stops and keep Newton's Jacobian fresh."""
-        self.stops.update(mbs)
+        self.stops.update(mbs, q)
         self.jacobian.update(mbs)
         rows = self.contact.evaluate(*self.wheel_states(q, v))
         self.wheel_force = rows[:, C.FORCE:C.FORCE + 3]
