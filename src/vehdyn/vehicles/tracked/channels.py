@@ -55,18 +55,20 @@ def tracked_channels(mbs, vehicle: TrackedVehicle, rec: Recorder,
         ch[f"{name}.z"] = (p[:, 2], "m", f"hull point {name} height, global")
 
     forces = rec.extras["wheel.force"]
+    to_hull = r_hull.inv()  # once: each inversion and rotation costs a millisecond here
     for k, st in enumerate(vehicle.stations):
         w = st.geometry.name
         a_pos, a_rot = _node_slices(mbs, st.arm.node)
         centre = st.arm.position + rec.q[:, a_pos]
         rel0 = st.arm.position - hull.position
-        rel = r_hull.inv().apply(centre - hull_pos) - rel0
-        r_rel = r_hull.inv() * _rotations(rec, a_rot)
-        angle = r_rel.as_rotvec()[:, 1]
+        rel = to_hull.apply(centre - hull_pos) - rel0
+        r_arm = _rotations(rec, a_rot)
+        angle = (to_hull * r_arm).as_rotvec()[:, 1]
         damped = st.arm if st.lever is None else st.lever
         _, d_rot = _node_slices(mbs, damped.node)
-        w_damped = _rotations(rec, d_rot).apply(rec.v[:, d_rot])
-        rate = r_hull.inv().apply(w_damped - w_hull)[:, 1]
+        r_damped = r_arm if st.lever is None else _rotations(rec, d_rot)
+        w_damped = r_damped.apply(rec.v[:, d_rot])
+        rate = to_hull.apply(w_damped - w_hull)[:, 1]
         ch[f"wheel_{w}.x"] = (centre[:, 0], "m", f"wheel {w} centre x, global")
         ch[f"wheel_{w}.z"] = (centre[:, 2], "m", f"wheel {w} centre height, global")
         ch[f"wheel_{w}.z_rel"] = (rel[:, 2], "m",
