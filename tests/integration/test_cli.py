@@ -118,9 +118,10 @@ def test_model_file_with_a_bad_unit(tmp_path):
 
 def test_solver_failure_saves_the_partial_result(tmp_path):
     """A step far too large for the contact: one line naming the time reached, exit code 1,
-    and the channels up to that time in the output file."""
+    and the channels up to that time in the output file. (With the contact inside Newton the
+    PT-91 runs through at 0.1 s steps; 0.2 s fails at 4.4 s.)"""
     out = tmp_path / "partial.nc"
-    res = invoke("run", "pt91_obstacle_right", "--set", "solver.step=0.03", "--out", str(out),
+    res = invoke("run", "pt91_obstacle_right", "--set", "solver.step=0.2", "--out", str(out),
                  "--quiet")
     assert res.exit_code == 1
     assert "solver failed at t =" in res.stderr and "DYNAMIC SOLVER" not in res.output

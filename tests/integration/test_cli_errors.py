@@ -189,7 +189,7 @@ def test_keys_lists_values_units_and_descriptions():
     res = invoke("keys", "pt91_obstacle_right", "--json")
     assert res.exit_code == 0, res.output
     listing = {k["key"]: k for k in _strict_json(res.stdout)}
-    assert listing["solver.step"]["unit"] == "s" and listing["solver.step"]["value"] == 0.005
+    assert listing["solver.step"]["unit"] == "s" and listing["solver.step"]["value"] == 0.01
     assert "time step" in listing["solver.step"]["description"]
     assert listing["model.hull.mass_total"]["unit"] == "kg"
     assert listing["model.hull.mass_total"]["value"] == pytest.approx(46_220.0)
