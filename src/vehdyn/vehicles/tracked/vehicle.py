@@ -8,7 +8,6 @@ import math
 
 import exudyn as exu
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from ...core.assembly import ROTATION, TRANSLATION
 from ...core.dae import DaeReport
@@ -20,6 +19,7 @@ from ...road.profile import stacked_segments
 from ...vehicle_kind import BuildContext, Channels
 from .assembly import build_tracked_vehicle, station_names, wheel_positions_xy
 from .channels import tracked_channels
+from .contact import ImplicitDiscContact
 from .info import tracked_info
 from .loads import TrackedLoads
 from .params import TrackedVehicleParameters
@@ -40,6 +40,10 @@ class TrackedVehicleRun:
         self.handles = build_tracked_vehicle(context.mbs, params, context.gravity, heights)
         self.contact = DiscGroundContact(stacked_segments(profiles),
                                          self.handles.contact_parameters())
+        stations = self.handles.stations
+        self.handles.contact = ImplicitDiscContact(
+            context.mbs, [s.arm.node for s in stations],
+            np.array([s.arm.position for s in stations]), self.contact)
         self.bodies = self.handles.bodies
         self.record_shapes = {"wheel.force": (len(self.handles.stations), 3),
                               "drive.force": ()}
@@ -48,11 +52,13 @@ class TrackedVehicleRun:
         self.loads: TrackedLoads | None = None
 
     def bind(self, mbs) -> None:
-        self.loads = TrackedLoads(mbs, self.handles, self.contact)
+        self.loads = TrackedLoads(mbs, self.handles, self.handles.contact)
         self._hull = int(mbs.GetNodeODE2Index(self.handles.hull.node))
 
     def set_static_mode(self, mbs, static: bool) -> None:
         self.handles.set_static_mode(mbs, static)
+        if self.loads is not None:
+            self.loads.stops.reset()
 
     def trim(self, mbs) -> bool:
         return False  # the torsion bars are preloaded for the design state already
@@ -63,7 +69,7 @@ class TrackedVehicleRun:
         q = mbs.systemData.GetODE2Coordinates()
         v = np.zeros_like(q)
         pos, vel = self.loads.wheel_states(q, v)
-        return self.loads.contact.forces(pos, vel).normal_force
+        return self.contact.forces(pos, vel).normal_force
 
     def info(self, mbs, dae: DaeReport, static_wheel_loads) -> dict:
         return {**tracked_info(mbs, self.handles, dae),
@@ -100,11 +106,9 @@ class TrackedVehicleRun:
         pitches over an obstacle."""
         i = self._hull
         pos = self.handles.hull.position + q[i + TRANSLATION]
-        r = Rotation.from_rotvec(q[i + ROTATION])
         vx_g, vy_g = float(v[i]), float(v[i + 1])
-        yaw = float(r.as_euler("ZYX")[0])
+        yaw, yaw_rate = yaw_and_yaw_rate(q[i + ROTATION].tolist(), v[i + ROTATION].tolist())
         c, s = math.cos(yaw), math.sin(yaw)
-        yaw_rate = float(r.apply(v[i + ROTATION])[2])
         return VehicleState(t, float(pos[0]), float(pos[1]), yaw, c * vx_g + s * vy_g,
                             -s * vx_g + c * vy_g, yaw_rate, 0.0, math.hypot(vx_g, vy_g))
 
@@ -119,3 +123,23 @@ class TrackedVehicleRun:
 
     def channels(self, mbs, recorder: Recorder) -> Channels:
         return tracked_channels(mbs, self.handles, recorder, self.points)
+
+
+def yaw_and_yaw_rate(rotation_vector, omega_local) -> tuple[float, float]:
+    """Yaw (first angle of the Z-Y-X sequence) [rad] and the global z component of the angular
+    velocity [rad/s] of a body with rotation vector `rotation_vector` [rad] and body-frame
+    angular velocity `omega_local` [rad/s] (Rodrigues' formula in plain floats: the run calls
+    this every step, and scipy's Rotation costs about 100 us a call)."""
+    x, y, z = rotation_vector
+    angle = math.sqrt(x * x + y * y + z * z)
+    if angle < 1e-8:  # series of sin(a)/a and (1 - cos(a))/a^2
+        a, b = 1.0 - angle * angle / 6.0, 0.5 - angle * angle / 24.0
+    else:
+        a, b = math.sin(angle) / angle, (1.0 - math.cos(angle)) / (angle * angle)
+    # R = I + a K + b K^2 with K the cross-product matrix of (x, y, z); rows 0, 1 (first
+    # column) and 2 are needed
+    r00 = 1.0 - b * (y * y + z * z)
+    r10 = a * z + b * x * y
+    r20, r21, r22 = -a * y + b * x * z, a * x + b * y * z, 1.0 - b * (x * x + y * y)
+    wx, wy, wz = omega_local
+    return math.atan2(r10, r00), r20 * wx + r21 * wy + r22 * wz
