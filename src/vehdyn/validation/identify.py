@@ -20,10 +20,12 @@ from .case import Case
 from .measurement import read_measurement, si_factor
 from .runner import CaseResult, run_case, simulate
 
-TIGHT_NEWTON = "solver.relative_tolerance=1e-8"
+TIGHT_NEWTON = "solver.relative_tolerance=1e-5"
 """fits and their scoring run at this Newton tolerance: at the default 1e-4 the output jumps
 by ~1e-4 of its range when a parameter moves by 1e-9, which finite differences would take for
-a slope"""
+a slope; at 1e-5 that noise is 1e-3 of what a 1 % difference step moves (1e-8 gave the same
+estimates within 0.1 % of their value on revsted_replay, at twice the cost, and failed to
+converge at 4 ms steps)"""
 
 POORLY_IDENTIFIED = 0.5
 """a 95 % half-width above this fraction of the estimate flags a parameter"""
