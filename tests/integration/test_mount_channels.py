@@ -49,3 +49,21 @@ def test_the_front_left_carrier_obeys_newton_with_the_recorded_mount_forces(t_in
     m_a = s.carrier_mass * r.a[t_index, ic:ic + 3] + wheel.mass * r.a[t_index, iw:iw + 3]
     scale = max(np.abs(tyre).max(), 1.0)
     assert np.abs(forces - m_a).max() < 0.02 * scale, (forces, m_a)
+
+
+def test_the_sensed_mount_channels_are_the_element_outputs_of_the_recorded_state():
+    """Exudyn's sensors sample the mounts at the end of each output step: the last sample is
+    what the elements output in the final state (read directly, as before the sensors)."""
+    from vehdyn.vehicles.car.channels import mount_forces
+
+    sim = vehdyn.open_scenario("sedan_step_steer_20", ["solver.end_time=0.4",
+                                                       "driver.steering.start=0.1"])
+    ds = sim.run().data
+    direct: dict[str, float] = {}  # the parts of one element summed, as the channels are
+    for m, value in zip(sim.vehicle.mounts, mount_forces(sim.mbs, sim.vehicle.mounts),
+                        strict=True):
+        direct[m.channel] = direct.get(m.channel, 0.0) + value
+    sensed = np.array([ds[name].values[-1] for name in direct])
+    assert max(abs(v) for v in direct.values()) > 100.0  # loaded: the check means something
+    np.testing.assert_allclose(sensed, list(direct.values()), rtol=1e-12, atol=1e-9)
+    assert not np.isnan(np.stack([ds[name].values for name in direct])).any()

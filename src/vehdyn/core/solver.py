@@ -143,6 +143,9 @@ def dynamic_settings(p: SolverParameters) -> exu.SimulationSettings:
     # a stale Jacobian is kept while it contracts well; fewer iterations than Exudyn's default
     ti.newton.modifiedNewtonContractivity = 0.5
     ti.adaptiveStep = False
+    # the element outputs of core.output_sensors, sampled with the recorder
+    ss.solution.sensors.active = True
+    ss.solution.sensors.writePeriod = p.recorded_period
     ga = ti.generalizedAlpha
     ga.spectralRadius = p.spectral_radius
     ga.lieGroupSimplifiedKinematicRelations = True

@@ -11,13 +11,14 @@ from ...components.driveline import engine_speed, engine_target_torque
 from ...components.wheel import SPIN_AXIS
 from ...core.assembly import TRANSLATION
 from ...core.dae import DaeReport
+from ...core.output_sensors import OutputSensors
 from ...core.recorder import Recorder
 from ...driver.inputs import DriverInputs, VehicleState
 from ...driver.spec import DriverRun, DriverView
 from ...tire.model import load_tires
 from ...vehicle_kind import BuildContext, Channels
 from .assembly import Car, build_car, rigid_car_wheel_loads
-from .channels import car_channels, mount_channels, mount_forces
+from .channels import car_channels, mount_channels
 from .info import car_info
 from .loads import SPIN, CarLoads
 from .params import CarParameters
@@ -46,13 +47,18 @@ class CarVehicle:
                                              self.tire_params, context.road,
                                              s.solver.coupling)
         self.mounts = mount_channels(self.car)
+        # the angle constraint is off with torque input: it reads as zero (no sensor)
+        self._off = ({self.car.steering.angle_constraint}
+                     if s.driver.steering_mode == "torque" else set())
+        self.mount_sensors = OutputSensors(mbs, [(m.item, m.output) for m in self.mounts
+                                                 if m.item not in self._off])
         self.bodies = self.car.bodies
         n = len(self.car.corners)
         self.record_shapes = {
             **{f"tire.{k}": (n,) for k in ("fx", "fy", "fz", "mz", "sx", "vx", "vy")},
             "wheel.drive_torque": (n,), "wheel.brake_torque": (n,), "wheel.relative_spin": (n,),
             "steering.input": (), "steering.throttle": (), "steering.brake": (),
-            "engine.torque": (), "mounts": (len(self.mounts),)}
+            "engine.torque": ()}
         self.loads: CarLoads | None = None
 
     def bind(self, mbs) -> None:
@@ -200,8 +206,7 @@ class CarVehicle:
                 "wheel.relative_spin": loads.relative_spin,
                 "steering.input": loads.inputs.steering,
                 "steering.throttle": loads.inputs.throttle,
-                "steering.brake": loads.inputs.brake, "engine.torque": loads.engine_torque,
-                "mounts": mount_forces(mbs, self.mounts)}
+                "steering.brake": loads.inputs.brake, "engine.torque": loads.engine_torque}
 
     def attributes(self, data) -> dict:
         """Steered corners; the cones of an ISO course, global [m], and the body footprint
@@ -219,5 +224,17 @@ class CarVehicle:
                 "footprint_behind": behind, "footprint_width": width}
 
     def channels(self, mbs, recorder: Recorder) -> Channels:
+        recorder.extras["mounts"] = self.mount_values(mbs, recorder.time)
         return car_channels(mbs, self.car, recorder, self.mounts,
                             self.scenario.driver.steering_mode)
+
+    def mount_values(self, mbs, times: np.ndarray) -> np.ndarray:
+        """The mount channels at the recorded times [s] (n_times, n_channels), from the
+        sensors."""
+        sampled = self.mount_sensors.at(mbs, times, 1e-6 * self.scenario.solver.step)
+        values = np.zeros((len(times), len(self.mounts)))
+        for j, m in enumerate(self.mounts):
+            if m.item not in self._off:
+                v = sampled[(m.item, m.output)]
+                values[:, j] = m.sign * (v[:, 0] if m.component is None else v[:, m.component])
+        return values
