@@ -14,12 +14,13 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Annotated, Any
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from . import registry, resources
 from .components.aero import WindSpec
 from .config import COMMAND_LINE, Strict, apply_overrides, read_toml, validate
 from .core.solver import SolverParameters
+from .cosim.master import EpsCoSimulation
 from .driver.spec import DriverSpec
 from .driver.speed_control import SpeedControl
 from .errors import InputError
@@ -47,6 +48,18 @@ class Scenario(Strict):
     signal acts)"""
     road: RoadSpec = RoadSpec()
     wind: WindSpec = WindSpec()
+    eps: EpsCoSimulation | None = None
+    """an electric power steering co-simulated with the car (seed 001): the driver's steering
+    is its target angle and the EPS drives the rack"""
+
+    @model_validator(mode="after")
+    def _eps_on_a_car_steered_by_angle(self):
+        if self.eps is not None and self.kind != "car":
+            raise ValueError("eps: only a car has a steering rack to co-simulate")
+        if self.eps is not None and self.driver.steering_mode != "angle":
+            raise ValueError("eps: the driver steers the EPS by its target angle: "
+                             "driver.steering_mode = 'angle'")
+        return self
     gravity: Annotated[Acceleration, Field(gt=0.0)] = 9.81
     """gravitational acceleration [m/s^2]"""
     points: list[str] | None = None

@@ -229,7 +229,13 @@ class RunLoop:
             new = self.driver(state._replace(time=t_start + period), period)
             self._steering_from = self.inputs.steering if self._acted is not None else new.steering
             self.inputs, self._acted = new, t_start
-        self.vehicle.apply(mbs, t, q, v, self._held_inputs(t))
+        inputs = self._held_inputs(t)
+        master = getattr(self.vehicle, "cosimulation", None)  # a plug-in kind may have none
+        if master is not None:  # the steering drives the co-simulated unit, it the rack
+            travel, velocity = self.vehicle.rack_state(q, v)
+            inputs = inputs._replace(steering=master.rack_force(
+                t_start, travel, velocity, inputs.steering, state.speed_over_ground))
+        self.vehicle.apply(mbs, t, q, v, inputs)
         return state
 
     def _held_inputs(self, t: float) -> DriverInputs:

@@ -98,6 +98,13 @@ class Vehicle(Protocol):
         holds the initial speed."""
         ...
 
+    cosimulation: Any
+    """the co-simulation master of the current run (cosim.master.RackMaster) or None"""
+
+    def rack_state(self, q: np.ndarray, v: np.ndarray) -> tuple[float, float]:
+        """Steering-rack travel [m] and velocity [m/s] relative to the body (co-simulation)."""
+        ...
+
     def state(self, t: float, q: np.ndarray, v: np.ndarray) -> VehicleState:
         """The driver's view of the vehicle at (q, v) and time t [s]."""
         ...

@@ -29,6 +29,7 @@ SHORTENED = {
     "sedan_crosswind": ["solver.end_time=3.5"],
     "sedan_crosswind_driver": ["solver.end_time=3.5"],
     "sedan_double_lane_change": ["solver.end_time=5.5"],
+    "sedan_eps_circle_bump": ["solver.end_time=2.4"],
     "sedan_full_braking": ["solver.end_time=2.5"],
     "sedan_mu_split_braking": ["solver.end_time=2.6"],
     "sedan_mu_split_braking_driver": ["solver.end_time=2.6"],

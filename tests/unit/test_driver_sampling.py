@@ -24,6 +24,8 @@ class System:
 
 
 class Vehicle:
+    cosimulation = None
+
     def __init__(self):
         self.applied = []
 

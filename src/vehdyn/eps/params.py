@@ -93,7 +93,8 @@ class EpsParameters(Strict):
     rack_damping: Annotated[Damping, Field(ge=0.0)] = 3920.0
     """[N*s/m] [PH2004]"""
     pinion_radius: Annotated[Length, Field(gt=0.0)] = 0.0071
-    """rack travel per pinion angle [m/rad] [PH2004]"""
+    """rack travel per pinion angle [m/rad] [PH2004]; co-simulated with a car, the car's own
+    pinion radius is used (its rack and pinion are the car's)"""
     driver_stiffness: Annotated[TorsionalStiffness, Field(ge=0.0)] = 20.0
     """arms and hands holding the target angle [N*m/rad] (seed 001)"""
     driver_damping: Annotated[TorsionalDamping, Field(ge=0.0)] = 2.0

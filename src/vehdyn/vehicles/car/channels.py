@@ -175,3 +175,26 @@ def _mount_channels(ch: Channels, rec: Recorder, mounts: list[MountChannel]) -> 
             ch[m.channel] = (ch[m.channel][0] + values[:, k], m.unit, m.description)
         else:
             ch[m.channel] = (values[:, k], m.unit, m.description)
+
+
+EPS_CHANNELS = {
+    "wheel_angle": ("rad", "EPS steering-wheel angle, left +"),
+    "wheel_rate": ("rad/s", "EPS steering-wheel rate"),
+    "rack_travel": ("m", "EPS rack travel, in the car's rack coordinate"),
+    "rack_velocity": ("m/s", "EPS rack velocity"),
+    "sensor_torque": ("N*m", "EPS torque-sensor (torsion-bar) torque: the driver's feel"),
+    "driver_torque": ("N*m", "torque of the driver's arms on the steering wheel"),
+    "assist_torque": ("N*m", "EPS motor torque at the column"),
+    "current": ("A", "EPS motor current"),
+    "command_current": ("A", "EPS ECU's current command"),
+    "coupling_force": ("N", "co-simulation rack force on the car's rack (filtered)"),
+}
+"""the co-simulated EPS's channels (eps.<name>), held over each macro step"""
+
+
+def eps_channels(master, times: np.ndarray) -> Channels:
+    """The EPS unit's signals at the recorded times (zero-order hold of each exchange)."""
+    values = master.channels(times)
+    return {f"eps.{k}": (values[k], unit, what) for k, (unit, what) in EPS_CHANNELS.items()
+            if k in values}
+

@@ -57,7 +57,8 @@ class CarLoads:
     Args:
         mbs: Exudyn MainSystem, assembled
         car: the built car; tires: the tyre element of all wheels (corner order)
-        steering_mode: 'angle' or 'torque'; wind: wind over time; step: time step [s]
+        steering_mode: 'angle' or 'torque' at the wheel, or 'rack_force' (a co-simulated EPS);
+        wind: wind over time; step: time step [s]
     """
 
     def __init__(self, mbs, car: Car, tires, steering_mode: str, wind: WindSpec, step: float):
@@ -131,8 +132,23 @@ class CarLoads:
         self._chassis_loads(mbs, state, q, -(axis * np.asarray(drive)[:, None]).sum(axis=0))
         self.tires.apply(mbs, t - self.step, q, v, wheel_torque=wheel_torque)
 
+    def rack_state(self, q, v) -> tuple[float, float]:
+        """Rack travel [m] and its rate [m/s] along the body's y axis, relative to the body
+        (Lie-group nodes: the body's angular velocity is in its own frame)."""
+        s, i, j = self.car.steering, self._ic, self._rack
+        r = rotation_matrix(q[i + ROTATION])
+        offset = (s.rack.position + q[j + TRANSLATION]) - (self.car.chassis.position
+                                                           + q[i + TRANSLATION])
+        local = r.T @ offset
+        rate = r.T @ (v[j + TRANSLATION] - v[i + TRANSLATION]) - np.cross(v[i + ROTATION], local)
+        design = (s.rack.position - self.car.chassis.position)[1]
+        return float(local[1] - design), float(rate[1])
+
     def _steering(self, mbs, inputs: DriverInputs, q) -> None:
         s = self.car.steering
+        if self.steering_mode == "rack_force":  # a co-simulated EPS drives the rack
+            mbs.SetLoadParameter(s.assist_load, "load", float(inputs.steering))
+            return
         if self.steering_mode == "angle":
             mbs.SetObjectParameter(s.angle_constraint, "offset", float(inputs.steering))
         else:

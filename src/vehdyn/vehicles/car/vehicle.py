@@ -13,12 +13,14 @@ from ...core.assembly import TRANSLATION
 from ...core.dae import DaeReport
 from ...core.output_sensors import OutputSensors
 from ...core.recorder import Recorder
+from ...cosim.master import RackMaster
 from ...driver.inputs import DriverInputs, VehicleState
 from ...driver.spec import DriverRun, DriverView
+from ...eps.unit import EpsUnit
 from ...tire.model import load_tires
 from ...vehicle_kind import BuildContext, Channels
 from .assembly import Car, build_car, rigid_car_wheel_loads
-from .channels import car_channels, mount_channels
+from .channels import car_channels, eps_channels, mount_channels
 from .info import car_info
 from .loads import SPIN, CarLoads
 from .params import CarParameters
@@ -47,9 +49,13 @@ class CarVehicle:
                                              self.tire_params, context.road,
                                              s.solver.coupling)
         self.mounts = mount_channels(self.car)
-        # the angle constraint is off with torque input: it reads as zero (no sensor)
+        self.steering_input = "rack_force" if s.eps is not None else s.driver.steering_mode
+        """what drives the steering: 'angle' or 'torque' at the wheel, or 'rack_force' from a
+        co-simulated EPS (the car's own column is then off)"""
+        self.cosimulation: RackMaster | None = None
+        # the angle constraint is off without angle input: it reads as zero (no sensor)
         self._off = ({self.car.steering.angle_constraint}
-                     if s.driver.steering_mode == "torque" else set())
+                     if self.steering_input != "angle" else set())
         self.mount_sensors = OutputSensors(mbs, [(m.item, m.output) for m in self.mounts
                                                  if m.item not in self._off])
         self.bodies = self.car.bodies
@@ -63,7 +69,7 @@ class CarVehicle:
 
     def bind(self, mbs) -> None:
         self.tires.bind(mbs)
-        self.loads = CarLoads(mbs, self.car, self.tires, self.scenario.driver.steering_mode,
+        self.loads = CarLoads(mbs, self.car, self.tires, self.steering_input,
                               self.scenario.wind, self.scenario.solver.step)
 
     # -- static ---------------------------------------------------------------------------
@@ -76,7 +82,10 @@ class CarVehicle:
         else:
             self.tires.set_dynamic(mbs)
             mbs.SetObjectParameter(self.car.steering.angle_constraint, "activeConnector",
-                                   self.scenario.driver.steering_mode == "angle")
+                                   self.steering_input == "angle")
+        # with a co-simulated EPS its own column replaces the car's (held for the static solve)
+        mbs.SetObjectParameter(self.car.steering.shaft, "activeConnector",
+                               static or self.steering_input != "rack_force")
 
     def spring_extensions(self, mbs) -> dict[str, float]:
         """Spring length minus design length per corner in the current state [m]."""
@@ -114,7 +123,13 @@ class CarVehicle:
     # -- run ------------------------------------------------------------------------------
     def set_initial_velocities(self, mbs, scenario) -> None:
         """All bodies at the initial speed along x (and the initial vertical velocity), the
-        wheels rolling at their tyre's dynamic radius."""
+        wheels rolling at their tyre's dynamic radius; a fresh co-simulation for the run."""
+        if scenario.eps is not None:
+            steering = self.car.steering
+            eps = scenario.eps.parameters.model_copy(
+                update={"pinion_radius": steering.params.pinion_radius})
+            unit = EpsUnit(eps, steering.direction)
+            self.cosimulation = RackMaster(unit, scenario.eps, scenario.solver.step)
         v0 = scenario.initial_speed
         v = np.zeros(mbs.systemData.GetODE2Coordinates().shape)
         for body in self.bodies:
@@ -225,8 +240,14 @@ class CarVehicle:
 
     def channels(self, mbs, recorder: Recorder) -> Channels:
         recorder.extras["mounts"] = self.mount_values(mbs, recorder.time)
-        return car_channels(mbs, self.car, recorder, self.mounts,
-                            self.scenario.driver.steering_mode)
+        ch = car_channels(mbs, self.car, recorder, self.mounts,
+                          self.scenario.driver.steering_mode)
+        if self.cosimulation is not None:
+            ch.update(eps_channels(self.cosimulation, recorder.time))
+        return ch
+
+    def rack_state(self, q, v) -> tuple[float, float]:
+        return self.loads.rack_state(q, v)
 
     def mount_values(self, mbs, times: np.ndarray) -> np.ndarray:
         """The mount channels at the recorded times [s] (n_times, n_channels), from the

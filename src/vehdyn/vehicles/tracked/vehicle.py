@@ -124,6 +124,12 @@ class TrackedVehicleRun:
     def channels(self, mbs, recorder: Recorder) -> Channels:
         return tracked_channels(mbs, self.handles, recorder, self.points)
 
+    cosimulation = None
+    """a tracked vehicle has no co-simulated unit"""
+
+    def rack_state(self, q, v) -> tuple[float, float]:
+        raise NotImplementedError("a tracked vehicle has no steering rack")
+
 
 def yaw_and_yaw_rate(rotation_vector, omega_local) -> tuple[float, float]:
     """Yaw (first angle of the Z-Y-X sequence) [rad] and the global z component of the angular

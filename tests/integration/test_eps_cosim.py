@@ -1,0 +1,87 @@
+"""The EPS co-simulated with the sedan (seed 001): the assist splits the rack torque by its
+boost ratio through the co-simulation's exchange, EPS off needs the driver's full torque, the
+left wheels cross the bump, and a scenario that cannot take an EPS is one line."""
+
+import numpy as np
+import pytest
+
+import vehdyn
+from vehdyn.cli import app
+
+pytestmark = pytest.mark.slow
+
+STEADY = ["road.obstacles=[]"]  # the circle without the bump: steady from about 2 s
+T = 2.9
+
+
+@pytest.fixture(scope="module")
+def on_and_off():
+    return {on: vehdyn.run("sedan_eps_circle_bump", [*STEADY, f"eps.parameters.enabled={on}"])
+            for on in ("true", "false")}
+
+
+def at(result, channel, t):
+    d = result.data
+    return float(d[channel].values[np.argmin(np.abs(d["time"].values - t))])
+
+
+def test_the_assist_follows_the_boost_curve_and_carries_the_rack_torque(on_and_off):
+    """Steady on the circle the motor gives the boost curve's torque n K_m i_base(T_s, v),
+    and sensor plus assist torque carry the rack's torque direction r F (F the exchanged force
+    on the car's rack; the rest is column friction, damping and inertia, a few per cent)."""
+    res = on_and_off["true"]
+    sim = vehdyn.open_scenario("sedan_eps_circle_bump")
+    sim.build()
+    steering = sim.vehicle.car.steering
+    eps = sim.scenario.eps.parameters
+    sensor, speed = at(res, "eps.sensor_torque", T), at(res, "chassis.speed", T)
+    boost = eps.gear_ratio * eps.torque_constant * eps.boost.current(sensor, speed)
+    load = steering.direction * steering.params.pinion_radius * at(res, "eps.coupling_force", T)
+    assert load > 5.0  # the rack pushes back: there is something to assist
+    # the boost curve's torque, plus at most the friction compensation (the column creeps)
+    friction = eps.friction_compensation * eps.column_friction
+    assert abs(at(res, "eps.assist_torque", T) - boost) <= friction + 0.01 * boost
+    assert sensor + at(res, "eps.assist_torque", T) == pytest.approx(load, rel=0.05)
+    assert sensor < 0.4 * load  # the driver feels a third of the rack
+
+
+def test_eps_off_leaves_the_driver_the_whole_rack_torque(on_and_off):
+    on, off = on_and_off["true"], on_and_off["false"]
+    steering = vehdyn.open_scenario("sedan_eps_circle_bump")
+    steering.build()
+    s = steering.vehicle.car.steering
+    load_off = s.direction * s.params.pinion_radius * at(off, "eps.coupling_force", T)
+    assert at(off, "eps.assist_torque", T) == 0.0
+    assert at(off, "eps.sensor_torque", T) == pytest.approx(load_off, rel=0.05)
+    assert at(off, "eps.sensor_torque", T) > 2.5 * at(on, "eps.sensor_torque", T)
+    # the same circle both ways: the driver follows the path
+    for res in (on, off):
+        radius = at(res, "chassis.speed", T) / at(res, "chassis.yaw_rate", T)
+        assert radius == pytest.approx(32.9, rel=0.05)
+
+
+def test_the_left_wheels_cross_the_bump_and_the_right_ones_do_not():
+    res = vehdyn.run("sedan_eps_circle_bump", ["solver.end_time=2.4"])
+    d = res.data
+    t = d["time"].values
+    late = t > 1.7
+    static = {w: float(np.median(d[f"wheel_{w}.fz"].values[(t > 1.2) & (t < 1.7)]))
+              for w in ("FL", "FR", "RL", "RR")}
+    peak = {w: float(d[f"wheel_{w}.fz"].values[late].max()) for w in static}
+    assert peak["FL"] > 2.0 * static["FL"] and peak["RL"] > 2.0 * static["RL"]
+    assert peak["FR"] < 1.5 * static["FR"] and peak["RR"] < 1.5 * static["RR"]
+    hit = float(t[late][np.argmax(d["wheel_FL.fz"].values[late])])
+    assert 1.85 <= hit <= 1.95  # seed 001: the left front hits at 1.85 s
+
+
+@pytest.mark.parametrize("args, key", [
+    (["run", "pt91_obstacle_right", "--set", "eps.macro_step=0.005"], "eps"),
+    (["run", "sedan_step_steer_20", "--set", "eps.macro_step=0.005", "--set",
+      "driver.steering_mode=torque"], "eps"),
+])
+def test_a_scenario_that_cannot_take_an_eps_is_one_line(args, key):
+    from typer.testing import CliRunner
+
+    res = CliRunner().invoke(app, args)
+    assert res.exit_code == 2
+    assert key in res.stderr and len(res.stderr.strip().splitlines()) == 1
