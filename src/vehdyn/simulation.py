@@ -29,7 +29,7 @@ from .core.solver import (
 )
 from .driver.inputs import DriverInputs
 from .driver.spec import DriverRun
-from .errors import SimulationError
+from .errors import SimulationError, one_line
 from .results import Result
 from .scenario import Scenario
 from .vehicle_kind import BuildContext, Channels, Vehicle, kind_of
@@ -153,6 +153,9 @@ class Simulation:
             loop.record_final(mbs)
             if self.progress is not None:  # also when the stop condition ended it early
                 self.progress(1.0)
+        master = getattr(self.vehicle, "cosimulation", None)
+        if master is not None:  # the unit's samples stay with the master for the channels
+            master.unit.terminate()
         result = self._result(rec.trimmed(), wall, error is None, loop.stop)
         if abs(s.solver.recorded_period - s.solver.output_period) > 1e-9 * s.solver.step:
             result.notes.append(f"output period {s.solver.output_period * 1e3:g} ms recorded "
@@ -164,6 +167,8 @@ class Simulation:
                                 f"({why}): the KPIs are those of the partial run")
             if error == INTERRUPTED:
                 raise SimulationError("", t_fail, result, interrupted=True)
+            if loop.failure is not None:
+                raise SimulationError(loop.failure, t_fail, result)
             raise SimulationError(f"{error}; likely cause: a step too large for the stiffest "
                                   "contact, or a wheel lifting off its road", t_fail, result)
         return result
@@ -217,6 +222,8 @@ class RunLoop:
         self.vehicle, self.driver, self.recorder = vehicle, driver, recorder
         self.step, self.progress, self.stop = step, progress, stop
         self.inputs = DriverInputs(0.0, 0.0, 0.0)
+        self.failure: str | None = None
+        """what failed in a step's own work (a co-simulated unit, say), for the run's error"""
         self._acted: float | None = None  # when the driver last acted [s]
         self._steering_from = 0.0
 
@@ -259,7 +266,11 @@ class RunLoop:
         q = mbs.systemData.GetODE2Coordinates()
         v = mbs.systemData.GetODE2Coordinates_t()
         t_start = t - self.step
-        state = self._apply(mbs, t, q, v)
+        try:
+            state = self._apply(mbs, t, q, v)
+        except Exception as exc:  # Exudyn would report only that the Python code failed
+            self.failure = one_line(str(exc))
+            raise
         if self.recorder.due(t_start):
             self._record(mbs, t_start, q, v)
         if self.progress is not None:

@@ -15,7 +15,7 @@ SPEED = 32 / 3.6
 
 def settle(params, target=0.3, force=RACK_FORCE, time=12.0, step=0.005):
     unit = EpsUnit(params)
-    unit.setup(0.0, {"wheel_angle": 0.0, "target_angle": target, "speed": SPEED,
+    unit.setup(0.0, {"wheel_angle_start": 0.0, "target_angle": target, "speed": SPEED,
                      "rack_force": force})
     t = 0.0
     while t < time - 1e-12:

@@ -19,12 +19,17 @@ import math
 from typing import Annotated
 
 import numpy as np
-from pydantic import Field
+from pydantic import Field, field_validator
 
 from ..config import Strict
 from ..eps.params import EpsParameters
+from ..eps.unit import INPUTS, OUTPUTS
 from ..units import Damping, Stiffness, Time
+from .fmu import check_fmu
 from .unit import CoSimUnit
+
+FMU_PARAMETERS = ("eps_parameters", "direction", "wheel_angle_start", "rack_travel_start")
+"""what an EPS FMU takes besides the unit's inputs (eps.fmu_slave)"""
 
 
 class RackCoupling(Strict):
@@ -48,6 +53,16 @@ class EpsCoSimulation(Strict):
     macro_step: Annotated[Time, Field(gt=0.0, le=0.1)] = 0.005
     """exchange period, a whole number of solver steps (seed 001: 5 ms) [s]"""
     coupling: RackCoupling = RackCoupling()
+    fmu: str | None = None
+    """an FMI 2.0 co-simulation FMU with the EPS unit's variables to run instead of the
+    Python unit (path, relative to the working folder; see eps.fmu_slave); None: Python"""
+
+    @field_validator("fmu")
+    @classmethod
+    def _an_eps_fmu(cls, path: str | None) -> str | None:
+        if path is not None:
+            check_fmu(path, (*INPUTS, *OUTPUTS, *FMU_PARAMETERS))
+        return path
 
 
 class RackMaster:
@@ -71,7 +86,8 @@ class RackMaster:
 
     def start(self, time: float, rack_travel: float, target_angle: float, speed: float) -> None:
         """The unit at rest at time [s], its rack where the vehicle's is [m]."""
-        self.unit.setup(time, {"wheel_angle": target_angle, "rack_travel": rack_travel,
+        self.unit.setup(time, {"wheel_angle_start": target_angle,
+                               "rack_travel_start": rack_travel,
                                "target_angle": target_angle, "speed": speed,
                                "rack_force": 0.0})
         self._next = time

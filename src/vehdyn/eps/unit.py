@@ -20,7 +20,8 @@ class EpsUnit:
 
     Args:
         params: the EPS; direction: the vehicle's rack travel per pinion angle sign
-    Start values (setup): wheel_angle [rad] and rack_travel [m] at rest, and the inputs.
+    Start values (setup): wheel_angle_start [rad] and rack_travel_start [m] (the EPS at rest
+    there), and the inputs.
     """
 
     inputs = INPUTS
@@ -34,8 +35,8 @@ class EpsUnit:
 
     def setup(self, start_time: float, start: dict[str, float]) -> None:
         self.time = start_time
-        self.x = self.model.initial_state(start.get("wheel_angle", 0.0),
-                                          start.get("rack_travel"))
+        self.x = self.model.initial_state(start.get("wheel_angle_start", 0.0),
+                                          start.get("rack_travel_start"))
         self.set_inputs({k: v for k, v in start.items() if k in INPUTS})
 
     def set_inputs(self, values: dict[str, float]) -> None:

@@ -13,10 +13,12 @@ from ...core.assembly import TRANSLATION
 from ...core.dae import DaeReport
 from ...core.output_sensors import OutputSensors
 from ...core.recorder import Recorder
+from ...cosim.fmu import FmuUnit
 from ...cosim.master import RackMaster
+from ...cosim.unit import CoSimUnit
 from ...driver.inputs import DriverInputs, VehicleState
 from ...driver.spec import DriverRun, DriverView
-from ...eps.unit import EpsUnit
+from ...eps.unit import INPUTS, OUTPUTS, EpsUnit
 from ...tire.model import load_tires
 from ...vehicle_kind import BuildContext, Channels
 from .assembly import Car, build_car, rigid_car_wheel_loads
@@ -128,7 +130,12 @@ class CarVehicle:
             steering = self.car.steering
             eps = scenario.eps.parameters.model_copy(
                 update={"pinion_radius": steering.params.pinion_radius})
-            unit = EpsUnit(eps, steering.direction)
+            if scenario.eps.fmu is None:
+                unit: CoSimUnit = EpsUnit(eps, steering.direction)
+            else:
+                unit = FmuUnit(scenario.eps.fmu, INPUTS, OUTPUTS, {
+                    "eps_parameters": eps.model_dump_json(),
+                    "direction": float(steering.direction)})
             self.cosimulation = RackMaster(unit, scenario.eps, scenario.solver.step)
         v0 = scenario.initial_speed
         v = np.zeros(mbs.systemData.GetODE2Coordinates().shape)
