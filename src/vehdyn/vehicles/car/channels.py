@@ -162,6 +162,11 @@ def _wheel_channels(ch: Channels, mbs, car: Car, rec: Recorder, r_chassis: Rotat
                                                   np.abs(x["tire.vx"][:, k])), "rad",
                                        f"wheel {n} slip angle atan(vy/|vx|) of the contact "
                                        "point (ISO 8855)")
+        centre = r_chassis.inv().apply(rec.a[:, i + TRANSLATION])
+        ch[f"wheel_{n}.ax"] = (centre[:, 0], "m/s^2", f"wheel {n} centre acceleration, "
+                               "vehicle frame x (fore/aft)")
+        ch[f"wheel_{n}.az"] = (centre[:, 2], "m/s^2", f"wheel {n} centre acceleration, "
+                               "vehicle frame z (vertical)")
         ch[f"wheel_{n}.drive_torque"] = (x["wheel.drive_torque"][:, k], "N*m",
                                          f"wheel {n} drive torque")
         ch[f"wheel_{n}.brake_torque"] = (x["wheel.brake_torque"][:, k], "N*m",
