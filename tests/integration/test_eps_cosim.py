@@ -85,3 +85,14 @@ def test_a_scenario_that_cannot_take_an_eps_is_one_line(args, key):
     res = CliRunner().invoke(app, args)
     assert res.exit_code == 2
     assert key in res.stderr and len(res.stderr.strip().splitlines()) == 1
+
+
+def test_the_kpis_are_the_eps_and_tie_rod_peaks_not_an_understeer_gradient(on_and_off):
+    """At constant speed on the circle an ISO 4138 gradient means nothing: the EPS KPIs
+    replace it."""
+    on, off = on_and_off["true"], on_and_off["false"]
+    assert "understeer_gradient" not in on.kpis
+    assert on.kpis["peak_tie_rod_tension"] == pytest.approx(
+        float(on.data["tie_rod_FL.force"].values.max()))
+    assert on.kpis["final_sensor_torque"] < 0.5 * off.kpis["final_sensor_torque"]
+    assert on.kpis["peak_motor_current"] > 0.0 == off.kpis["peak_motor_current"]

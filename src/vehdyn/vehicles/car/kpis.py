@@ -51,6 +51,14 @@ BRAKING_UNITS = {"stopped": "1", "stopping_distance": "m", "stopping_time": "s",
 STRAIGHT_UNITS = {"peak_lateral_deviation": "m", "final_lateral_position": "m",
                   "final_yaw": "rad"}
 
+EPS_UNITS = {"peak_sensor_torque": "N*m", "final_sensor_torque": "N*m",
+             "peak_assist_torque": "N*m", "peak_motor_current": "A",
+             "peak_coupling_force": "N", "peak_tie_rod_tension": "N",
+             "peak_tie_rod_compression": "N", "peak_wheel_centre_fore_aft": "m/s^2",
+             "peak_wheel_centre_vertical": "m/s^2"}
+"""a co-simulated EPS (seed 001): steering-wheel (sensor) torque, motor, exchange, and the
+left tie rod and wheel centre of the first steered axle"""
+
 _CIRCLE_AY_RANGE = (0.5, 4.0)  # ISO 4138 linear range of |a_y| [m/s^2]
 CIRCLE_MIN_AY_SPAN = 1.0
 """span of |a_y| inside the fit range below which a gradient is noise, not a slope [m/s^2]"""
@@ -327,12 +335,32 @@ def _groups(ds: xr.Dataset, scenario, params) -> list[tuple]:
                            lambda: course_missing(ds, path.course_start),
                            lambda: course_run_kpis(ds, course, path.course_start, params),
                            lambda _: course_exit_note(ds, course, path.course_start)))
-        if path.kind == "circle":
+        if path.kind == "circle" and scenario.eps is None:  # at its constant speed, no ramp
             groups.append(("ISO 4138 understeer-gradient KPIs", CIRCLE_UNITS,
                            lambda: circle_missing(ds),
                            lambda: circle_kpis(ds, d.path_following.steering_ratio,
                                                steered_corners(params)), None))
+    if scenario.eps is not None:
+        corner = steered_corners(params)[0]
+        groups.append(("EPS KPIs", EPS_UNITS, lambda: None, lambda: eps_kpis(ds, corner), None))
     return groups
+
+
+def eps_kpis(ds: xr.Dataset, corner: str) -> dict[str, float]:
+    """Peaks of the EPS's signals and of the corner's tie rod (tension +) and wheel centre."""
+    def peak(name):
+        return float(np.nanmax(np.abs(ds[name].values)))
+
+    tie = ds[f"tie_rod_{corner}.force"].values
+    return {"peak_sensor_torque": peak("eps.sensor_torque"),
+            "final_sensor_torque": float(ds["eps.sensor_torque"].values[-1]),
+            "peak_assist_torque": peak("eps.assist_torque"),
+            "peak_motor_current": peak("eps.current"),
+            "peak_coupling_force": peak("eps.coupling_force"),
+            "peak_tie_rod_tension": float(np.nanmax(tie)),
+            "peak_tie_rod_compression": float(-np.nanmin(tie)),
+            "peak_wheel_centre_fore_aft": peak(f"wheel_{corner}.ax"),
+            "peak_wheel_centre_vertical": peak(f"wheel_{corner}.az")}
 
 
 def manoeuvre_kpis(ds: xr.Dataset, scenario, params
