@@ -354,6 +354,20 @@ def identify_case(
         raise typer.Exit(EXIT_FAILED)
 
 
+@app.command("fmu")
+def export_fmu(scenario: Annotated[str, typer.Argument(help="built-in scenario name or TOML path")],
+               out: Annotated[Path, typer.Option(help="the FMU file (.fmu)")],
+               set_: SetOption = None) -> None:
+    """Export the scenario's vehicle as an FMI 2.0 co-simulation FMU (inputs steering,
+    throttle, brake; outputs the driver's view of the vehicle); needs vehdyn[fmu]."""
+    from .vehicle_fmu.build import build_vehicle_fmu
+
+    with user_errors():
+        writable_output(out, (".fmu",), "--out")
+        path = build_vehicle_fmu(scenario, out, set_ or [])
+    typer.echo(f"FMU: {path}")
+
+
 @app.command("list")
 def list_builtins() -> None:
     """Built-in models, tyres, scenarios and validation cases, one line each."""

@@ -1,0 +1,102 @@
+"""`vehdyn fmu`: a scenario's vehicle as an FMI 2.0 co-simulation FMU (built with pythonfmu).
+
+The FMU holds a small slave script with the scenario's name (a TOML scenario file is packed
+into its resources) and runs vehicle_fmu.stepper with the vehdyn of the Python that loads it:
+inputs `steering`, `throttle`, `brake`; outputs stepper.OUTPUTS; the communication step a whole
+number of the scenario's solver steps.
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+from pathlib import Path
+
+from ..errors import InputError
+
+SLAVE = '''"""vehdyn vehicle FMU: {description}"""
+
+from pathlib import Path
+
+from pythonfmu import Fmi2Causality, Fmi2Slave, Real
+
+from vehdyn.vehicle_fmu.stepper import INPUTS, OUTPUTS, VehicleStepper
+
+SCENARIO = {scenario!r}
+IN_RESOURCES = {in_resources!r}
+OVERRIDES = {overrides!r}
+
+
+class VehdynVehicle(Fmi2Slave):
+    """{description}"""
+
+    author = "vehdyn"
+    description = {description!r}
+
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        for name in INPUTS:
+            setattr(self, name, 0.0)
+            self.register_variable(Real(name, causality=Fmi2Causality.input))
+        for name in OUTPUTS:
+            setattr(self, name, 0.0)
+            self.register_variable(Real(name, causality=Fmi2Causality.output))
+        self._stepper = None
+        self._stop = None
+
+    def setup_experiment(self, start_time, stop_time=None, tolerance=None):
+        self._stop = stop_time
+
+    def exit_initialization_mode(self):
+        scenario = str(Path(self.resources) / SCENARIO) if IN_RESOURCES else SCENARIO
+        stop = None if self._stop is None else self._stop + 1.0
+        self._stepper = VehicleStepper(scenario, list(OVERRIDES), stop_time=stop)
+        self._publish()
+
+    def do_step(self, current_time, step_size):
+        try:
+            self._stepper.advance(current_time, step_size, self.steering, self.throttle,
+                                  self.brake)
+        except RuntimeError as exc:
+            self.log(str(exc))
+            return False
+        self._publish()
+        return True
+
+    def terminate(self):
+        if self._stepper is not None:
+            self._stepper.close()
+
+    def _publish(self):
+        for name, value in self._stepper.outputs().items():
+            setattr(self, name, value)
+'''
+
+
+def build_vehicle_fmu(scenario: str, out: Path, overrides: list[str] | None = None) -> Path:
+    """Build the FMU of a scenario's vehicle at out (a .fmu path) and return it.
+
+    Raises:
+        InputError: the scenario does not load, or pythonfmu is not installed
+    """
+    from ..scenario import load_scenario
+
+    spec, _ = load_scenario(scenario, overrides)  # bad input fails here, in one line
+    try:
+        from pythonfmu.builder import FmuBuilder
+    except ImportError:
+        raise InputError('building an FMU needs pythonfmu: pip install "vehdyn[fmu]"',
+                         key="fmu") from None
+    path = Path(scenario)
+    in_resources = path.suffix == ".toml" and path.is_file()
+    with tempfile.TemporaryDirectory() as tmp:
+        script = Path(tmp) / "vehdyn_vehicle.py"
+        script.write_text(SLAVE.format(description=f"vehdyn vehicle of {spec.name}",
+                                       scenario=path.name if in_resources else scenario,
+                                       in_resources=in_resources,
+                                       overrides=list(overrides or [])))
+        files = [path] if in_resources else []
+        built = Path(FmuBuilder.build_FMU(script, tmp, project_files=files))
+        out.parent.mkdir(parents=True, exist_ok=True)
+        shutil.move(str(built), out)
+    return out

@@ -1,0 +1,131 @@
+"""A scenario's vehicle advanced between communication points by an outside master.
+
+The scenario gives the vehicle, road, solver and initial state; its driver is replaced by the
+master's inputs, held over each communication step: `steering` (steering-wheel angle [rad], or
+torque [N*m] with driver.steering_mode = 'torque'), `throttle` and `brake` pedals [0-1].
+
+Exudyn's dynamic solve runs once, in a worker thread, as in a plain run: at each communication
+point its pre-step function hands the state to the master and waits for the next inputs. The
+integration is therefore exactly the plain run's (a restart of the solver at every point would
+reset generalized-alpha's history).
+"""
+
+from __future__ import annotations
+
+import queue
+import threading
+
+import numpy as np
+
+from ..core.recorder import Recorder
+from ..core.solver import solve_dynamic
+from ..driver.inputs import DriverInputs, VehicleState
+from ..simulation import RunLoop, open_scenario
+
+INPUTS = ("steering", "throttle", "brake")
+OUTPUTS = ("x", "y", "yaw", "vx", "vy", "yaw_rate", "speed_over_ground",
+           "steering_wheel_angle")
+"""what the master sees: the driver's view of the vehicle (driver.inputs.VehicleState: CG
+position [m] and yaw [rad], CG velocity in the vehicle frame [m/s], yaw rate about the
+vertical [rad/s], speed over ground [m/s], steering-wheel angle [rad])"""
+_STOP = None
+
+
+class ExternalDriver:
+    """The master's inputs as the run's driver (held until the master sets new ones)."""
+
+    plans_line = False
+    controls_speed_at_start = False
+
+    def __init__(self, steering_mode: str, period: float):
+        self.steering_mode, self.period = steering_mode, period
+        self.inputs = DriverInputs(0.0, 0.0, 0.0)
+
+    def prepare(self, progress=None) -> None:
+        pass
+
+    def __call__(self, state: VehicleState, dt: float) -> DriverInputs:
+        return self.inputs
+
+
+class VehicleStepper:
+    """Build a scenario's vehicle at its initial state, then advance it on request.
+
+    Args:
+        scenario: built-in name or TOML path; overrides: 'key=value' for it;
+        stop_time: the last time a master may ask for [s] (default: the scenario's end time)
+    """
+
+    def __init__(self, scenario: str, overrides: list[str] | None = None,
+                 stop_time: float | None = None):
+        over = list(overrides or [])
+        if stop_time is not None:
+            over.append(f"solver.end_time={stop_time!r}")
+        sim = open_scenario(scenario, over)
+        sim.build()
+        s, mbs = sim.scenario, sim.mbs
+        if s.solver.static_equilibrium:
+            sim.solve_static()
+        sim.vehicle.set_static_mode(mbs, False)
+        sim.vehicle.set_initial_velocities(mbs, s)
+        self.sim, self.step, self.time = sim, s.solver.step, 0.0
+        self.driver = ExternalDriver(s.driver.steering_mode, self.step)
+        recorder = Recorder(mbs.systemData.GetODE2Coordinates().size,
+                            sim.vehicle.record_shapes, s.solver.recorded_period,
+                            s.solver.end_time)
+        self.loop = RunLoop(sim.vehicle, self.driver, recorder, self.step)  # type: ignore[arg-type]
+        self._inputs: queue.Queue = queue.Queue()
+        self._reached: queue.Queue = queue.Queue()
+        self._until = 0.0  # the next communication point [s]
+        self._error: str | None = None
+        mbs.SetPreStepUserFunction(self._pre_step)
+        self.loop.first_step(mbs)
+        self._thread = threading.Thread(target=self._solve, daemon=True)
+        self._thread.start()
+        self._wait()  # at t = 0
+
+    def _pre_step(self, mbs, t: float) -> bool:
+        if t - self.step >= self._until - 1e-6 * self.step:  # at a communication point
+            self._reached.put(t - self.step)
+            order = self._inputs.get()
+            if order is _STOP:
+                return False
+            self.driver.inputs, self._until = order
+        return self.loop(mbs, t)
+
+    def _solve(self) -> None:
+        error, _ = solve_dynamic(self.sim.mbs, self.sim.scenario.solver)
+        self._error = error
+        self._reached.put(_STOP)
+
+    def _wait(self) -> None:
+        reached = self._reached.get()
+        if reached is _STOP:
+            raise RuntimeError(f"the vehicle's solver ended at t = {self.time:g} s"
+                               + (f": {self._error}" if self._error else ""))
+        self.time = reached
+
+    def advance(self, time: float, step: float, steering: float, throttle: float = 0.0,
+                brake: float = 0.0) -> None:
+        """From time [s] by step [s] (a whole number of solver steps) with the inputs held.
+
+        Raises:
+            RuntimeError: the vehicle's solver failed or reached its stop time
+        """
+        n = max(1, round(step / self.step))
+        self._inputs.put((DriverInputs(float(steering), float(throttle), float(brake)),
+                          time + n * self.step))
+        self._wait()
+
+    def outputs(self) -> dict[str, float]:
+        """OUTPUTS at the current state."""
+        data = self.sim.mbs.systemData
+        st = self.sim.vehicle.state(self.time, np.asarray(data.GetODE2Coordinates()),
+                                    np.asarray(data.GetODE2Coordinates_t()))
+        return {name: float(getattr(st, name)) for name in OUTPUTS}
+
+    def close(self) -> None:
+        """End the solve (its thread) where it is."""
+        if self._thread.is_alive():
+            self._inputs.put(_STOP)
+            self._thread.join(timeout=10.0)
