@@ -152,3 +152,16 @@ def test_a_case_without_its_data_is_skipped_naming_the_places_searched(tmp_path,
     if checkout_folder() is not None:
         assert str(checkout_folder().parent / "shared/validation-data/absent.csv") in \
             result.message
+
+
+def test_a_comparison_check_needs_no_tolerance_and_has_no_verdict():
+    """Another study's value for another vehicle is reported beside ours, never failed."""
+    from vehdyn.validation.case import Check
+    from vehdyn.validation.runner import CheckResult
+
+    Check(quantity="eps_circle.tie_rod_fl_peak", expected=3337.7, comparison=True)
+    with pytest.raises(ValueError, match="rel_tol or abs_tol"):
+        Check(quantity="eps_circle.tie_rod_fl_peak", expected=3337.7)
+    far = CheckResult("q", 1.0, 100.0, 0.0, "other study", comparison=True)
+    assert far.passed and far.verdict == "compare"
+    assert CheckResult("q", 1.0, 100.0, 1.0, "").verdict == "fail"

@@ -147,11 +147,14 @@ class Check(Strict):
     abs_tol: Annotated[Real, Field(ge=0.0)] = 0.0
     source: str = ""
     """where the expectation comes from"""
+    comparison: bool = False
+    """the expectation is another study's value for another vehicle: reported beside ours,
+    never a pass or a fail (no tolerance)"""
 
     @model_validator(mode="after")
     def _tolerance(self):
-        if self.rel_tol == 0.0 and self.abs_tol == 0.0:
-            raise ValueError("give rel_tol or abs_tol")
+        if self.rel_tol == 0.0 and self.abs_tol == 0.0 and not self.comparison:
+            raise ValueError("give rel_tol or abs_tol (or comparison = true)")
         return self
 
 

@@ -1,7 +1,8 @@
 """Scalar quantities a validation case can check against a reference without measurements: the
 PT-91's static loads against its weight, its ride frequencies (modal analysis of the
 linearised multibody model) against the hand calculation from torsion-bar stiffness and arm
-geometry, and the shape of the seed's obstacle crossing. Each is computed once per run."""
+geometry, and the shape of the seed's obstacle crossing; the EPS circle's set-up and bump
+response (seed 001). Each is computed once per run."""
 
 from __future__ import annotations
 
@@ -98,8 +99,62 @@ def _tank() -> dict[str, tuple[Callable[[TankQuantities], float], str]]:
     }
 
 
-QUANTITIES = _tank()
-"""name -> (function of the lazily computed context, unit)"""
+class EpsCircleQuantities:
+    """Lazily computed quantities of the EPS circle with the bump (seed 001): one run with the
+    EPS on, as the scenario ships."""
+
+    @cached_property
+    def run(self):
+        from ..simulation import open_scenario
+
+        sim = open_scenario("sedan_eps_circle_bump")
+        return sim, sim.run().data
+
+    def over_bump(self, channel: str, how: Callable) -> float:
+        """how (min or max) of a channel over the bump, 1.8-2.1 s [its unit]."""
+        _, ds = self.run
+        t = ds["time"].values
+        return float(how(ds[channel].values[(t > 1.8) & (t < 2.1)]))
+
+    def on_the_circle(self, what: str) -> float:
+        """Mean radius [m] or lateral acceleration [m/s^2] over the last 0.4 s (the driver has
+        joined the circle and the bump has died out)."""
+        _, ds = self.run
+        t = ds["time"].values
+        m = t > t[-1] - 0.4
+        if what == "radius":
+            return float(np.mean(ds["chassis.speed"].values[m] / ds["chassis.yaw_rate"].values[m]))
+        return float(np.mean(ds["chassis.ay"].values[m]))
+
+    def left_front_hit(self) -> float:
+        """Time of the left front wheel's largest load after 1.7 s [s]."""
+        _, ds = self.run
+        t = ds["time"].values
+        late = t > 1.7
+        return float(t[late][np.argmax(ds["wheel_FL.fz"].values[late])])
+
+
+def _eps_circle() -> dict[str, tuple[Callable[[EpsCircleQuantities], float], str]]:
+    q = EpsCircleQuantities
+    return {
+        "eps_circle.radius": (lambda e: e.on_the_circle("radius"), "m"),
+        "eps_circle.lateral_acceleration": (lambda e: e.on_the_circle("ay"), "m/s^2"),
+        "eps_circle.left_front_hit_time": (q.left_front_hit, "s"),
+        "eps_circle.tie_rod_fl_valley": (lambda e: -e.over_bump("tie_rod_FL.force", np.min), "N"),
+        "eps_circle.tie_rod_fl_peak": (lambda e: e.over_bump("tie_rod_FL.force", np.max), "N"),
+        "eps_circle.fl_fore_aft_valley": (lambda e: -e.over_bump("wheel_FL.ax", np.min),
+                                          "m/s^2"),
+        "eps_circle.fl_fore_aft_peak": (lambda e: e.over_bump("wheel_FL.ax", np.max), "m/s^2"),
+        "eps_circle.fl_vertical_peak": (lambda e: e.over_bump("wheel_FL.az", np.max), "m/s^2"),
+        "eps_circle.fl_vertical_valley": (lambda e: -e.over_bump("wheel_FL.az", np.min),
+                                          "m/s^2"),
+    }
+
+
+QUANTITIES: dict[str, tuple[Callable, str, str]] = {
+    **{k: (f, unit, "tank") for k, (f, unit) in _tank().items()},
+    **{k: (f, unit, "eps_circle") for k, (f, unit) in _eps_circle().items()}}
+"""name -> (function of the lazily computed part of the context, unit, that part's name)"""
 
 
 class Context:
@@ -107,9 +162,11 @@ class Context:
 
     def __init__(self):
         self.tank = TankQuantities()
+        self.eps_circle = EpsCircleQuantities()
 
     def value(self, name: str) -> float:
         """A quantity by name; KeyError listing the known ones."""
         if name not in QUANTITIES:
             raise KeyError(f"unknown quantity {name!r} (known: {', '.join(QUANTITIES)})")
-        return QUANTITIES[name][0](self.tank)
+        function, _, part = QUANTITIES[name]
+        return function(getattr(self, part))

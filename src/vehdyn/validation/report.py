@@ -51,9 +51,11 @@ def table_lines(results: list[CaseResult]) -> list[str]:
     for r in results:
         for c in r.checks:
             unit = "" if check_unit(c.quantity) == "-" else f" {check_unit(c.quantity)}"
-            out.append(f"{r.name:28s} {c.quantity:{width}s} {c.value:.5g}{unit} (expected "
-                       f"{c.expected:.5g} +- {c.tolerance:.2g}{unit})  "
-                       f"{'pass' if c.passed else 'FAIL'}")
+            against = (f"(other study: {c.expected:.5g}{unit})" if c.comparison else
+                       f"(expected {c.expected:.5g} +- {c.tolerance:.2g}{unit})")
+            verdict = "FAIL" if c.verdict == "fail" else c.verdict
+            out.append(f"{r.name:28s} {c.quantity:{width}s} {c.value:.5g}{unit} {against}  "
+                       f"{verdict}")
         if not r.comparisons and not r.checks:
             out.append(f"{r.name:28s} {'-':{width}s} {'':>7s} {'':>7s} {'':>6s} {'':>7s} "
                        f"{'':>6s}  {r.status.upper()}: {r.message}")
@@ -119,8 +121,9 @@ def _summary_html(results: list[CaseResult]) -> str:
 
 def _checks_html(checks: list[CheckResult]) -> str:
     rows = [[html.escape(c.quantity), html.escape(c.source), html.escape(check_unit(c.quantity)),
-             f"{c.value:.5g}", f"{c.expected:.5g}", f"&plusmn; {c.tolerance:.2g}",
-             _verdict("pass" if c.passed else "fail")] for c in checks]
+             f"{c.value:.5g}", f"{c.expected:.5g}",
+             "-" if c.comparison else f"&plusmn; {c.tolerance:.2g}",
+             _verdict(c.verdict)] for c in checks]
     return _table(["quantity", "source of the expectation", "unit", "value", "expected",
                    "tolerance", "verdict"], rows, text_columns=3)
 

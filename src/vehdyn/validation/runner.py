@@ -43,10 +43,17 @@ class CheckResult:
     expected: float
     tolerance: float
     source: str
+    comparison: bool = False
+    """another study's value beside ours: no verdict"""
 
     @property
     def passed(self) -> bool:
-        return bool(abs(self.value - self.expected) <= self.tolerance)
+        return self.comparison or bool(abs(self.value - self.expected) <= self.tolerance)
+
+    @property
+    def verdict(self) -> str:
+        """'compare', 'pass' or 'fail'."""
+        return "compare" if self.comparison else ("pass" if self.passed else "fail")
 
 
 @dataclass
@@ -171,7 +178,7 @@ def run_checks(case: Case, context: Context) -> list[CheckResult]:
         value = context.value(c.quantity)
         expected = context.value(c.expected) if isinstance(c.expected, str) else c.expected
         tol = max(c.abs_tol, c.rel_tol * abs(expected))
-        out.append(CheckResult(c.quantity, value, float(expected), tol, c.source))
+        out.append(CheckResult(c.quantity, value, float(expected), tol, c.source, c.comparison))
     return out
 
 
