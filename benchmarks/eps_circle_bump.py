@@ -8,9 +8,10 @@ and the co-simulation's convergence with the macro step.
    comparison, not a validation.
 2. EPS on and off (--plot: tie-rod load, fore/aft and vertical tyre-centre acceleration,
    steering-wheel torque over time, like the seed's Figs. 7-10).
-3. Macro steps 10, 5, 2.5, 1.25 ms at a 0.625 ms solver step against 0.625 ms: the largest
-   difference of the tie-rod load, the sensor torque and the yaw rate over the run (the
-   exchange's error alone; about first order in the macro step when it converges).
+3. Macro steps 10, 5, 2.5, 1.25 ms against the monolithic EPS (eps.mode = 'monolithic': the
+   same EPS inside the car's Exudyn system), at a 1.25 ms solver step: the largest difference
+   of the tie-rod load, the sensor torque and the yaw rate over the run (about first order in
+   the macro step when it converges).
 """
 
 from __future__ import annotations
@@ -54,10 +55,11 @@ def quiet(overrides):
 
 
 def convergence() -> None:
-    step = 0.000625
-    base = ["solver.end_time=2.4", f"solver.step={step}", "solver.output_period=0.00125"]
-    ref = quiet([*base, f"eps.macro_step={step}"]).data
-    print(f"\nmacro step against {step * 1e3:g} ms (solver step {step * 1e3:g} ms):")
+    step = 0.00125
+    base = ["solver.end_time=2.4", f"solver.step={step}", f"solver.output_period={step}"]
+    ref = quiet([*base, "eps.mode=monolithic"]).data
+    print(f"\nmacro step against the monolithic EPS (inside Exudyn; solver step {step * 1e3:g} "
+          "ms), largest difference over the run:")
     print(f"{'H [ms]':>8} {'tie rod [N]':>12} {'sensor [N*m]':>13} {'yaw rate [rad/s]':>17}")
     for macro in (0.01, 0.005, 0.0025, 0.00125):
         try:

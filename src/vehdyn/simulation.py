@@ -155,7 +155,7 @@ class Simulation:
                 self.progress(1.0)
         master = getattr(self.vehicle, "cosimulation", None)
         if master is not None:  # the unit's samples stay with the master for the channels
-            master.unit.terminate()
+            master.finish()
         result = self._result(rec.trimmed(), wall, error is None, loop.stop)
         if abs(s.solver.recorded_period - s.solver.output_period) > 1e-9 * s.solver.step:
             result.notes.append(f"output period {s.solver.output_period * 1e3:g} ms recorded "

@@ -96,3 +96,22 @@ def test_the_kpis_are_the_eps_and_tie_rod_peaks_not_an_understeer_gradient(on_an
         float(on.data["tie_rod_FL.force"].values.max()))
     assert on.kpis["final_sensor_torque"] < 0.5 * off.kpis["final_sensor_torque"]
     assert on.kpis["peak_motor_current"] > 0.0 == off.kpis["peak_motor_current"]
+
+
+def test_the_co_simulation_converges_to_the_monolithic_eps_as_the_macro_step_shrinks():
+    """eps.mode = 'monolithic' solves the same EPS inside the car's Exudyn system; the
+    exchange's error (zero-order hold over the macro step) falls about in proportion to the
+    macro step (seed 001's 5 ms, then 2.5 ms; solver step 1.25 ms)."""
+    base = ["solver.end_time=2.2", "solver.step=0.00125", "solver.output_period=0.00125"]
+    mono = vehdyn.run("sedan_eps_circle_bump", [*base, "eps.mode=monolithic"]).data
+    errors = []
+    for macro in (0.005, 0.0025):
+        co = vehdyn.run("sedan_eps_circle_bump", [*base, f"eps.macro_step={macro}"]).data
+        errors.append(float(np.max(np.abs(co["tie_rod_FL.force"].values
+                                          - mono["tie_rod_FL.force"].values))))
+    assert errors[0] > 1.8 * errors[1]
+    assert errors[1] < 0.2 * float(np.abs(mono["tie_rod_FL.force"].values).max())
+    t = mono["time"].values
+    steady = (t > 1.4) & (t < 1.6)
+    assert float(np.mean(mono["eps.sensor_torque"].values[steady])) == pytest.approx(
+        float(np.mean(co["eps.sensor_torque"].values[steady])), rel=0.02)

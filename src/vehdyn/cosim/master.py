@@ -16,10 +16,10 @@ The vehicle's rack gets +F_k, the EPS rack the reaction -F_k.
 from __future__ import annotations
 
 import math
-from typing import Annotated
+from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import Field, field_validator
+from pydantic import Field, field_validator, model_validator
 
 from ..config import Strict
 from ..eps.params import EpsParameters
@@ -53,9 +53,19 @@ class EpsCoSimulation(Strict):
     macro_step: Annotated[Time, Field(gt=0.0, le=0.1)] = 0.005
     """exchange period, a whole number of solver steps (seed 001: 5 ms) [s]"""
     coupling: RackCoupling = RackCoupling()
+    mode: Literal["cosimulation", "monolithic"] = "cosimulation"
+    """'monolithic': the EPS inside the car's Exudyn system (eps.monolithic), the reference
+    the co-simulation converges to as the macro step shrinks (the Python EPS only)"""
     fmu: str | None = None
     """an FMI 2.0 co-simulation FMU with the EPS unit's variables to run instead of the
     Python unit (path, relative to the working folder; see eps.fmu_slave); None: Python"""
+
+    @model_validator(mode="after")
+    def _monolithic_is_python(self):
+        if self.mode == "monolithic" and self.fmu is not None:
+            raise ValueError("mode = 'monolithic' solves the Python EPS inside the car: "
+                             "give no fmu")
+        return self
 
     @field_validator("fmu")
     @classmethod
@@ -112,6 +122,10 @@ class RackMaster:
         self.unit.do_step(time, self.macro_step)
         self._next = time + self.macro_step
         return self.force
+
+    def finish(self) -> None:
+        """The run is over: the unit is released (its samples stay here)."""
+        self.unit.terminate()
 
     def channels(self, times: np.ndarray) -> dict[str, np.ndarray]:
         """The unit's outputs and the rack force at the exchanges, held (zero-order) onto the

@@ -18,6 +18,7 @@ from ...cosim.master import RackMaster
 from ...cosim.unit import CoSimUnit
 from ...driver.inputs import DriverInputs, VehicleState
 from ...driver.spec import DriverRun, DriverView
+from ...eps.monolithic import MonolithicEps
 from ...eps.unit import INPUTS, OUTPUTS, EpsUnit
 from ...tire.model import load_tires
 from ...vehicle_kind import BuildContext, Channels
@@ -54,7 +55,9 @@ class CarVehicle:
         self.steering_input = "rack_force" if s.eps is not None else s.driver.steering_mode
         """what drives the steering: 'angle' or 'torque' at the wheel, or 'rack_force' from a
         co-simulated EPS (the car's own column is then off)"""
-        self.cosimulation: RackMaster | None = None
+        self.cosimulation: RackMaster | MonolithicEps | None = None
+        self._monolithic = (self._monolithic_eps(mbs, s) if s.eps is not None
+                            and s.eps.mode == "monolithic" else None)
         # the angle constraint is off without angle input: it reads as zero (no sensor)
         self._off = ({self.car.steering.angle_constraint}
                      if self.steering_input != "angle" else set())
@@ -126,7 +129,10 @@ class CarVehicle:
     def set_initial_velocities(self, mbs, scenario) -> None:
         """All bodies at the initial speed along x (and the initial vertical velocity), the
         wheels rolling at their tyre's dynamic radius; a fresh co-simulation for the run."""
-        if scenario.eps is not None:
+        if self._monolithic is not None:
+            self._monolithic.reset()
+            self.cosimulation = self._monolithic
+        elif scenario.eps is not None:
             steering = self.car.steering
             eps = scenario.eps.parameters.model_copy(
                 update={"pinion_radius": steering.params.pinion_radius})
@@ -255,6 +261,15 @@ class CarVehicle:
 
     def rack_state(self, q, v) -> tuple[float, float]:
         return self.loads.rack_state(q, v)
+
+    def _monolithic_eps(self, mbs, scenario) -> MonolithicEps:
+        """The scenario's EPS built into the car's system (eps.mode = 'monolithic')."""
+        steering, eps = self.car.steering, scenario.eps
+        params = eps.parameters.model_copy(
+            update={"pinion_radius": steering.params.pinion_radius})
+        return MonolithicEps(mbs, params, steering.rack_marker, steering.direction,
+                             eps.coupling.stiffness, eps.coupling.damping,
+                             scenario.solver.step)
 
     def mount_values(self, mbs, times: np.ndarray) -> np.ndarray:
         """The mount channels at the recorded times [s] (n_times, n_channels), from the
