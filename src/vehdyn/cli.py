@@ -357,14 +357,19 @@ def identify_case(
 @app.command("fmu")
 def export_fmu(scenario: Annotated[str, typer.Argument(help="built-in scenario name or TOML path")],
                out: Annotated[Path, typer.Option(help="the FMU file (.fmu)")],
-               set_: SetOption = None) -> None:
+               set_: SetOption = None,
+               rack_force: Annotated[bool, typer.Option(
+                   "--rack-force", help="the steering input is a force on the rack [N] (the "
+                   "car's column off), for an outside steering unit such as an EPS")] = False,
+               ) -> None:
     """Export the scenario's vehicle as an FMI 2.0 co-simulation FMU (inputs steering,
-    throttle, brake; outputs the driver's view of the vehicle); needs vehdyn[fmu]."""
+    throttle, brake; outputs the driver's view of the vehicle and the rack's travel and
+    velocity); needs vehdyn[fmu]."""
     from .vehicle_fmu.build import build_vehicle_fmu
 
     with user_errors():
         writable_output(out, (".fmu",), "--out")
-        path = build_vehicle_fmu(scenario, out, set_ or [])
+        path = build_vehicle_fmu(scenario, out, set_ or [], rack_force)
     typer.echo(f"FMU: {path}")
 
 

@@ -70,3 +70,77 @@ def test_a_bad_scenario_or_output_is_one_line(tmp_path):
         res = CliRunner().invoke(app, args)
         assert res.exit_code == 2 and len(res.stderr.strip().splitlines()) == 1
     assert not list(Path(tmp_path).iterdir())
+
+
+PLAIN = """kind = "car"
+name = "eps_plain"
+model = "sedan"
+initial_speed = "32 km/h"
+[solver]
+step = "5 ms"
+spectral_radius = 0.6
+end_time = "1.5 s"
+output_period = "5 ms"
+[driver]
+sample_period = "5 ms"
+steering = { shape = "step", amplitude = "60 deg", start = "0.2 s", duration = "0.4 s" }
+"""
+
+
+def test_an_outside_master_with_the_rack_force_fmu_and_the_eps_is_the_native_co_simulation(
+        tmp_path):
+    """`vehdyn fmu --rack-force`: the car's steering input is the rack force. A master of its
+    own (fmpy) coupling that FMU with the EPS unit the way cosim.master does gives the native
+    co-simulation of the same scenario with [eps] to round-off."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    from vehdyn.eps.unit import EpsUnit
+
+    plain, cosim = tmp_path / "plain.toml", tmp_path / "cosim.toml"
+    plain.write_text(PLAIN)
+    cosim.write_text(PLAIN.replace("eps_plain", "eps_cosim") + '[eps]\nmacro_step = "5 ms"\n')
+    fmu_path = tmp_path / "car.fmu"
+    res = CliRunner().invoke(app, ["fmu", str(plain), "--out", str(fmu_path), "--rack-force"])
+    assert res.exit_code == 0, res.output
+    native = vehdyn.run(str(cosim)).data
+    sim = vehdyn.open_scenario(str(cosim))
+    sim.build()
+    spec, steering = sim.scenario, sim.vehicle.car.steering
+    unit = EpsUnit(spec.eps.parameters.model_copy(
+        update={"pinion_radius": steering.params.pinion_radius}), steering.direction)
+    k, c, h = spec.eps.coupling.stiffness, spec.eps.coupling.damping, 0.005
+    md = read_model_description(str(fmu_path))
+    refs = {v.name: v.valueReference for v in md.modelVariables}
+    folder = extract(str(fmu_path))
+    car = FMU2Slave(guid=md.guid, unzipDirectory=folder,
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="car")
+    sensed = []
+    try:
+        car.instantiate()
+        car.setupExperiment(startTime=0.0, stopTime=1.5)
+        car.enterInitializationMode()
+        car.exitInitializationMode()
+        t = 0.0
+        while t < 1.5 - 1e-9:
+            x, v, speed = car.getReal([refs[n] for n in ("rack_travel", "rack_velocity",
+                                                          "speed_over_ground")])
+            target = spec.driver.steering(t + h)
+            if t == 0.0:
+                unit.setup(t, {"wheel_angle_start": target, "rack_travel_start": x,
+                               "target_angle": target, "speed": speed, "rack_force": 0.0})
+            out = unit.get_outputs()
+            force = k * (out["rack_travel"] - x) + c * (out["rack_velocity"] - v)
+            sensed.append(out["sensor_torque"])
+            unit.set_inputs({"target_angle": target, "speed": speed, "rack_force": -force})
+            unit.do_step(t, h)
+            car.setReal([refs["steering"]], [force])
+            car.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            t += h
+        car.terminate()
+        car.freeInstance()
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
+    expected = native["eps.sensor_torque"].values[:len(sensed)]
+    assert np.abs(expected).max() > 1.0
+    assert np.allclose(sensed, expected, rtol=0, atol=1e-8 * np.abs(expected).max())

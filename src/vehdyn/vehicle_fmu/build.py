@@ -2,12 +2,13 @@
 
 The FMU holds a small slave script with the scenario's name (a TOML scenario file is packed
 into its resources) and runs vehicle_fmu.stepper with the vehdyn of the Python that loads it:
-inputs `steering`, `throttle`, `brake`; outputs stepper.OUTPUTS; the communication step a whole
-number of the scenario's solver steps.
+inputs `steering` (or a rack force), `throttle`, `brake`; outputs stepper.OUTPUTS; the
+communication step a whole number of the scenario's solver steps.
 """
 
 from __future__ import annotations
 
+import hashlib
 import shutil
 import tempfile
 from pathlib import Path
@@ -25,6 +26,7 @@ from vehdyn.vehicle_fmu.stepper import INPUTS, OUTPUTS, VehicleStepper
 SCENARIO = {scenario!r}
 IN_RESOURCES = {in_resources!r}
 OVERRIDES = {overrides!r}
+RACK_FORCE = {rack_force!r}
 
 
 class VehdynVehicle(Fmi2Slave):
@@ -50,7 +52,8 @@ class VehdynVehicle(Fmi2Slave):
     def exit_initialization_mode(self):
         scenario = str(Path(self.resources) / SCENARIO) if IN_RESOURCES else SCENARIO
         stop = None if self._stop is None else self._stop + 1.0
-        self._stepper = VehicleStepper(scenario, list(OVERRIDES), stop_time=stop)
+        self._stepper = VehicleStepper(scenario, list(OVERRIDES), stop_time=stop,
+                                       rack_force=RACK_FORCE)
         self._publish()
 
     def do_step(self, current_time, step_size):
@@ -73,8 +76,10 @@ class VehdynVehicle(Fmi2Slave):
 '''
 
 
-def build_vehicle_fmu(scenario: str, out: Path, overrides: list[str] | None = None) -> Path:
-    """Build the FMU of a scenario's vehicle at out (a .fmu path) and return it.
+def build_vehicle_fmu(scenario: str, out: Path, overrides: list[str] | None = None,
+                      rack_force: bool = False) -> Path:
+    """Build the FMU of a scenario's vehicle at out (a .fmu path) and return it; with
+    rack_force its `steering` input is a force on the rack [N] (stepper.VehicleStepper).
 
     Raises:
         InputError: the scenario does not load, or pythonfmu is not installed
@@ -89,12 +94,15 @@ def build_vehicle_fmu(scenario: str, out: Path, overrides: list[str] | None = No
                          key="fmu") from None
     path = Path(scenario)
     in_resources = path.suffix == ".toml" and path.is_file()
+    # the script is imported by its file name: two vehicle FMUs in one process need two names
+    digest = hashlib.sha1(repr((scenario, overrides, rack_force)).encode()).hexdigest()[:12]
     with tempfile.TemporaryDirectory() as tmp:
-        script = Path(tmp) / "vehdyn_vehicle.py"
+        script = Path(tmp) / f"vehdyn_vehicle_{digest}.py"
         script.write_text(SLAVE.format(description=f"vehdyn vehicle of {spec.name}",
                                        scenario=path.name if in_resources else scenario,
                                        in_resources=in_resources,
-                                       overrides=list(overrides or [])))
+                                       overrides=list(overrides or []),
+                                       rack_force=rack_force))
         files = [path] if in_resources else []
         built = Path(FmuBuilder.build_FMU(script, tmp, project_files=files))
         out.parent.mkdir(parents=True, exist_ok=True)

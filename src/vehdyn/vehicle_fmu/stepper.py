@@ -23,11 +23,14 @@ from ..driver.inputs import DriverInputs, VehicleState
 from ..simulation import RunLoop, open_scenario
 
 INPUTS = ("steering", "throttle", "brake")
-OUTPUTS = ("x", "y", "yaw", "vx", "vy", "yaw_rate", "speed_over_ground",
-           "steering_wheel_angle")
-"""what the master sees: the driver's view of the vehicle (driver.inputs.VehicleState: CG
-position [m] and yaw [rad], CG velocity in the vehicle frame [m/s], yaw rate about the
-vertical [rad/s], speed over ground [m/s], steering-wheel angle [rad])"""
+STATE_OUTPUTS = ("x", "y", "yaw", "vx", "vy", "yaw_rate", "speed_over_ground",
+                 "steering_wheel_angle")
+"""the driver's view of the vehicle (driver.inputs.VehicleState: CG position [m] and yaw
+[rad], CG velocity in the vehicle frame [m/s], yaw rate about the vertical [rad/s], speed
+over ground [m/s], steering-wheel angle [rad])"""
+OUTPUTS = (*STATE_OUTPUTS, "rack_travel", "rack_velocity")
+"""what the master sees: the driver's view and the steering rack's travel [m] and velocity
+[m/s] relative to the body (what a steering unit of the master needs)"""
 _STOP = None
 
 
@@ -53,11 +56,13 @@ class VehicleStepper:
 
     Args:
         scenario: built-in name or TOML path; overrides: 'key=value' for it;
-        stop_time: the last time a master may ask for [s] (default: the scenario's end time)
+        stop_time: the last time a master may ask for [s] (default: the scenario's end time);
+        rack_force: the `steering` input is a force on the rack [N] (the car's own column
+        off, as with a co-simulated EPS) instead of the driver's steering
     """
 
     def __init__(self, scenario: str, overrides: list[str] | None = None,
-                 stop_time: float | None = None):
+                 stop_time: float | None = None, rack_force: bool = False):
         over = list(overrides or [])
         if stop_time is not None:
             over.append(f"solver.end_time={stop_time!r}")
@@ -66,6 +71,10 @@ class VehicleStepper:
         s, mbs = sim.scenario, sim.mbs
         if s.solver.static_equilibrium:
             sim.solve_static()
+        if rack_force:
+            if getattr(sim.vehicle, "steering_input", None) is None:
+                raise ValueError(f"{s.name}: its vehicle has no steering rack to push")
+            sim.vehicle.steering_input = sim.vehicle.loads.steering_mode = "rack_force"
         sim.vehicle.set_static_mode(mbs, False)
         sim.vehicle.set_initial_velocities(mbs, s)
         self.sim, self.step, self.time = sim, s.solver.step, 0.0
@@ -122,7 +131,13 @@ class VehicleStepper:
         data = self.sim.mbs.systemData
         st = self.sim.vehicle.state(self.time, np.asarray(data.GetODE2Coordinates()),
                                     np.asarray(data.GetODE2Coordinates_t()))
-        return {name: float(getattr(st, name)) for name in OUTPUTS}
+        try:
+            travel, velocity = self.sim.vehicle.rack_state(
+                np.asarray(data.GetODE2Coordinates()), np.asarray(data.GetODE2Coordinates_t()))
+        except NotImplementedError:  # a vehicle without a steering rack
+            travel = velocity = float("nan")
+        return {**{name: float(getattr(st, name)) for name in STATE_OUTPUTS},
+                "rack_travel": travel, "rack_velocity": velocity}
 
     def close(self) -> None:
         """End the solve (its thread) where it is."""
