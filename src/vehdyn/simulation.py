@@ -147,16 +147,15 @@ class Simulation:
                        progress_hook(self.progress, s.solver.end_time),
                        StopMonitor(s.solver.stop) if s.solver.stop else None)
         mbs.SetPreStepUserFunction(loop)
-        loop.first_step(mbs)
-        error, wall = solve_dynamic(mbs, s.solver)
-        if error is None:
-            loop.record_final(mbs)
-            if self.progress is not None:  # also when the stop condition ended it early
-                self.progress(1.0)
-        master = getattr(self.vehicle, "cosimulation", None)
-        if master is not None:  # the unit's samples stay with the master for the channels
-            master.finish()
+        try:
+            error, wall = self._solve(loop, mbs)
+        finally:
+            master = getattr(self.vehicle, "cosimulation", None)
+            if master is not None:  # the unit's samples stay with the master for the channels
+                master.finish()
         result = self._result(rec.trimmed(), wall, error is None, loop.stop)
+        if loop.final_missing is not None:
+            result.notes.append(f"the state at the end was not recorded: {loop.final_missing}")
         if abs(s.solver.recorded_period - s.solver.output_period) > 1e-9 * s.solver.step:
             result.notes.append(f"output period {s.solver.output_period * 1e3:g} ms recorded "
                                 f"every {s.solver.recorded_period * 1e3:g} ms (whole steps)")
@@ -172,6 +171,22 @@ class Simulation:
             raise SimulationError(f"{error}; likely cause: a step too large for the stiffest "
                                   "contact, or a wheel lifting off its road", t_fail, result)
         return result
+
+    def _solve(self, loop: RunLoop, mbs) -> tuple[str | None, float]:
+        """The first step's loads, Exudyn's dynamic solve and the final record: (the error or
+        None, wall time [s]); a failure of the run's own work (a co-simulated unit) is the
+        error, with the loop's failure message."""
+        try:
+            loop.first_step(mbs)
+        except Exception as exc:  # before Exudyn starts: nothing else to report
+            loop.failure = one_line(str(exc))
+            return loop.failure, 0.0
+        error, wall = solve_dynamic(mbs, self.scenario.solver)
+        if error is None:
+            loop.record_final(mbs)
+            if self.progress is not None:  # also when the stop condition ended it early
+                self.progress(1.0)
+        return error, wall
 
     def _prepare(self, driver: DriverRun) -> None:
         """Let the driver plan its line before the run, timed (planning_time [s], None when
@@ -224,10 +239,13 @@ class RunLoop:
         self.inputs = DriverInputs(0.0, 0.0, 0.0)
         self.failure: str | None = None
         """what failed in a step's own work (a co-simulated unit, say), for the run's error"""
+        self.final_missing: str | None = None
+        """why the state at the end could not be recorded (None: it was)"""
+        self._last_steering = 0.0  # the steering input last applied (held at the end)
         self._acted: float | None = None  # when the driver last acted [s]
         self._steering_from = 0.0
 
-    def _apply(self, mbs, t: float, q, v):
+    def _apply(self, mbs, t: float, q, v, final: bool = False):
         t_start, period = t - self.step, self.driver.period
         state = self.vehicle.state(t, q, v)
         if self._acted is None or t_start >= self._acted + period - 1e-6 * self.step:
@@ -238,10 +256,13 @@ class RunLoop:
             self.inputs, self._acted = new, t_start
         inputs = self._held_inputs(t)
         master = getattr(self.vehicle, "cosimulation", None)  # a plug-in kind may have none
-        if master is not None:  # the steering drives the co-simulated unit, it the rack
+        if master is not None and final:  # the end: no exchange, the unit has finished
+            inputs = inputs._replace(steering=self._last_steering)
+        elif master is not None:  # the steering drives the co-simulated unit, it the rack
             travel, velocity = self.vehicle.rack_state(q, v)
             inputs = inputs._replace(steering=master.rack_force(
                 t_start, travel, velocity, inputs.steering, state.speed_over_ground))
+        self._last_steering = inputs.steering
         self.vehicle.apply(mbs, t, q, v, inputs)
         return state
 
@@ -293,7 +314,11 @@ class RunLoop:
             return
         q = mbs.systemData.GetODE2Coordinates()
         v = mbs.systemData.GetODE2Coordinates_t()
-        self._apply(mbs, t_end + self.step, q, v)
+        try:
+            self._apply(mbs, t_end + self.step, q, v, final=True)
+        except Exception as exc:  # the run itself is complete: keep it, say what is missing
+            self.final_missing = one_line(str(exc))
+            return
         self._record(mbs, t_end, q, v)
 
 

@@ -87,11 +87,13 @@ def test_a_scenario_that_cannot_take_an_eps_is_one_line(args, key):
     assert key in res.stderr and len(res.stderr.strip().splitlines()) == 1
 
 
-def test_the_kpis_are_the_eps_and_tie_rod_peaks_not_an_understeer_gradient(on_and_off):
-    """At constant speed on the circle an ISO 4138 gradient means nothing: the EPS KPIs
-    replace it."""
+def test_the_eps_kpis_and_the_steering_channels_are_the_eps(on_and_off):
+    """With the car's column off the steering channels are the EPS's (not a wheel resting at
+    0), and the EPS KPIs come with the manoeuvre's."""
     on, off = on_and_off["true"], on_and_off["false"]
-    assert "understeer_gradient" not in on.kpis
+    d = on.data
+    assert np.array_equal(d["steering.wheel_angle"].values, d["eps.wheel_angle"].values)
+    assert float(np.abs(d["steering.wheel_angle"].values).max()) > 0.5
     assert on.kpis["peak_tie_rod_tension"] == pytest.approx(
         float(on.data["tie_rod_FL.force"].values.max()))
     assert on.kpis["final_sensor_torque"] < 0.5 * off.kpis["final_sensor_torque"]
@@ -115,3 +117,16 @@ def test_the_co_simulation_converges_to_the_monolithic_eps_as_the_macro_step_shr
     steady = (t > 1.4) & (t < 1.6)
     assert float(np.mean(mono["eps.sensor_torque"].values[steady])) == pytest.approx(
         float(np.mean(co["eps.sensor_torque"].values[steady])), rel=0.02)
+
+
+def test_a_step_steer_through_the_eps_has_its_iso_7401_kpis():
+    """The driver's step reaches the car through the EPS: the step-response KPIs exist; the
+    driver's arms give way (the wheel holds less than the target) and the torsion bar
+    between wheel and rack makes the yaw gain per wheel angle lower than with the wheel
+    held directly (14 % here), not higher."""
+    over = ["solver.end_time=3", "driver.steering.start=0.5"]
+    direct = vehdyn.run("sedan_step_steer_20", over).kpis
+    eps = vehdyn.run("sedan_step_steer_20", [*over, "eps.macro_step=0.004"]).kpis
+    assert np.isfinite(eps["yaw_rate_steady_state"]) and np.isfinite(eps["yaw_rate_gain"])
+    assert eps["yaw_rate_steady_state"] < direct["yaw_rate_steady_state"]
+    assert 0.75 * direct["yaw_rate_gain"] < eps["yaw_rate_gain"] < direct["yaw_rate_gain"]

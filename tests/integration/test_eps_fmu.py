@@ -24,7 +24,8 @@ def fmus(tmp_path_factory):
 
     out = tmp_path_factory.mktemp("fmus")
     scripts = {"eps": ROOT / "src" / "vehdyn" / "eps" / "fmu_slave.py",
-               "failing": HERE / "fmus" / "failing_eps.py", "other": HERE / "fmus" / "counter.py"}
+               "failing": HERE / "fmus" / "failing_eps.py", "other": HERE / "fmus" / "counter.py",
+               "at_start": HERE / "fmus" / "failing_at_start.py"}
     built = {k: Path(FmuBuilder.build_FMU(v, out)) for k, v in scripts.items()}
     junk = out / "junk.fmu"
     junk.write_text("not a zip archive")
@@ -61,3 +62,13 @@ def test_an_fmu_failing_in_do_step_ends_the_run_with_the_partial_result(fmus, tm
     with xr.open_dataset(out, engine="h5netcdf") as ds:
         assert ds.attrs["complete"] == 0
         assert 0.25 < float(ds["time"].values[-1]) < 0.3
+
+
+def test_an_fmu_failing_at_the_first_exchange_is_a_run_error_not_an_internal_one(fmus, tmp_path):
+    out = tmp_path / "partial.nc"
+    res = CliRunner().invoke(app, ["run", "sedan_eps_circle_bump", "--set",
+                                   f"eps.fmu={fmus['at_start']}", "--out", str(out), "--quiet"])
+    assert res.exit_code == 1
+    line = res.stderr.strip().splitlines()[-1]
+    assert "FailingAtStart.fmu failed in doStep at t = 0 s" in line
+    assert "internal error" not in res.stderr

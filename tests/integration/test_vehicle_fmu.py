@@ -107,8 +107,7 @@ def test_an_outside_master_with_the_rack_force_fmu_and_the_eps_is_the_native_co_
     sim = vehdyn.open_scenario(str(cosim))
     sim.build()
     spec, steering = sim.scenario, sim.vehicle.car.steering
-    unit = EpsUnit(spec.eps.parameters.model_copy(
-        update={"pinion_radius": steering.params.pinion_radius}), steering.direction)
+    unit = EpsUnit(sim.vehicle.eps_parameters(spec), steering.direction)
     k, c, h = spec.eps.coupling.stiffness, spec.eps.coupling.damping, 0.005
     md = read_model_description(str(fmu_path))
     refs = {v.name: v.valueReference for v in md.modelVariables}
@@ -144,3 +143,38 @@ def test_an_outside_master_with_the_rack_force_fmu_and_the_eps_is_the_native_co_
     expected = native["eps.sensor_torque"].values[:len(sensed)]
     assert np.abs(expected).max() > 1.0
     assert np.allclose(sensed, expected, rtol=0, atol=1e-8 * np.abs(expected).max())
+
+
+def test_the_stepper_refuses_steps_past_its_end_and_off_its_grid_without_hanging():
+    """A master that steps past the stop time gets an error each time (the solve's thread
+    has ended: a second call must not wait for it), and a step that is not a whole number of
+    solver steps, or from another time, is refused."""
+    import threading
+
+    from vehdyn.vehicle_fmu.stepper import VehicleStepper
+
+    stepper = VehicleStepper("sedan_sine_with_dwell", stop_time=0.02)
+    try:
+        with pytest.raises(RuntimeError, match="whole number"):
+            stepper.advance(0.0, 0.005, 0.0)
+        with pytest.raises(RuntimeError, match="vehicle is at"):
+            stepper.advance(0.008, 0.004, 0.0)
+        with pytest.raises(RuntimeError, match="ended"):
+            t = 0.0
+            while True:
+                stepper.advance(t, 0.004, 0.0)
+                t = stepper.time
+        errors = []
+
+        def again():
+            try:
+                stepper.advance(stepper.time, 0.004, 0.0)
+            except RuntimeError as exc:
+                errors.append(str(exc))
+
+        worker = threading.Thread(target=again, daemon=True)
+        worker.start()
+        worker.join(timeout=10.0)
+        assert not worker.is_alive() and errors and "ended" in errors[0]
+    finally:
+        stepper.close()

@@ -205,15 +205,17 @@ def solve_static(mbs, hint: str = "") -> None:
                               0.0)
 
 
-def solve_dynamic(mbs, params: SolverParameters) -> tuple[str | None, float]:
+def solve_dynamic(mbs, params: SolverParameters, quiet: bool = True
+                  ) -> tuple[str | None, float]:
     """Run Exudyn's dynamic solver with the preset; returns (the last line of Exudyn's error
-    or None, wall time [s]). Exudyn's banner is silenced: callers print one line."""
+    or None, wall time [s]). Exudyn's banner is silenced (quiet: its console output is
+    captured, which redirects the whole process's stdout: not from a worker thread)."""
     settings = dynamic_settings(params)
     wall = time.perf_counter()
     error = None
     with _sigint_seen() as seen:
         try:
-            with quiet_exudyn():
+            with quiet_exudyn() if quiet else contextlib.nullcontext():
                 mbs.SolveDynamic(settings, solverType=dynamic_solver_type(params))
         except KeyboardInterrupt:
             error = INTERRUPTED

@@ -51,9 +51,11 @@ class FmuUnit:
         self._output_refs = [self.variables[n].valueReference for n in self.outputs]
         self._slave = None
         self._folder: str | None = None
+        self._status = 0  # the worst fmi2Status a call returned (2 discard, 3 error, 4 fatal)
 
     def setup(self, start_time: float, start: dict[str, float]) -> None:
         from fmpy import extract
+        from fmpy.fmi1 import FMICallException
         from fmpy.fmi2 import FMU2Slave
 
         self._folder = extract(str(self.path))
@@ -71,8 +73,12 @@ class FmuUnit:
                 s.setString(ref, [value])
             else:
                 s.setReal(ref, [float(value)])
-        s.enterInitializationMode()
-        s.exitInitializationMode()
+        try:
+            s.enterInitializationMode()
+            s.exitInitializationMode()
+        except FMICallException as exc:
+            self._status = max(self._status, int(getattr(exc, "status", 4)))
+            raise RuntimeError(f"FMU {self.path.name} failed to initialise ({exc})") from None
 
     def set_inputs(self, values: dict[str, float]) -> None:
         names = [n for n in self.inputs if n in values]
@@ -85,6 +91,7 @@ class FmuUnit:
         try:
             self._slave.doStep(currentCommunicationPoint=time, communicationStepSize=step)
         except FMICallException as exc:
+            self._status = max(self._status, int(getattr(exc, "status", 4)))
             raise RuntimeError(f"FMU {self.path.name} failed in doStep at t = {time:g} s "
                                f"({exc})") from None
 
@@ -92,10 +99,19 @@ class FmuUnit:
         return dict(zip(self.outputs, self._slave.getReal(self._output_refs), strict=True))
 
     def terminate(self) -> None:
-        if self._slave is not None:
-            self._slave.terminate()
-            self._slave.freeInstance()
-            self._slave = None
-        if self._folder is not None:
-            shutil.rmtree(self._folder, ignore_errors=True)
-            self._folder = None
+        """End the FMU as FMI 2.0 allows after its worst status (after an error only
+        fmi2FreeInstance, after a fatal error no call at all) and remove its folder."""
+        from fmpy.fmi1 import FMICallException
+
+        slave, self._slave = self._slave, None
+        try:
+            if slave is not None and self._status < 3:
+                slave.terminate()
+            if slave is not None and self._status < 4:
+                slave.freeInstance()
+        except FMICallException:
+            pass  # it is being released anyway: the run's own error is the one to report
+        finally:
+            if self._folder is not None:
+                shutil.rmtree(self._folder, ignore_errors=True)
+                self._folder = None

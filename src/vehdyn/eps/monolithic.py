@@ -93,6 +93,8 @@ class MonolithicEps:
             p.gear_ratio * p.torque_constant * mean
             - p.column_friction * math.tanh(x[3] / p.friction_speed)))
         signals = self.model.signals(x, u)
+        if self.times and time <= self.times[-1]:  # the same step again (the run's first)
+            return 0.0
         self.times.append(time)
         self.samples.append((*signals, self.stiffness * (signals.rack_travel - rack_travel)
                              + self.damping * (signals.rack_velocity - rack_velocity)))

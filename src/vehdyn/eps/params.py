@@ -88,10 +88,11 @@ class EpsParameters(Strict):
     current_time_constant: Annotated[Time, Field(gt=0.0)] = 0.001
     """time constant of the motor current under the ECU's current loop [s] (ASSUMED: a
     current loop of about 160 Hz; the open motor's L/R is 2.6 ms [PH2004])"""
-    rack_mass: Annotated[Mass, Field(gt=0.0)] = 32.0
-    """rack with tie rods and the wheels' steering inertia [kg] [PH2004]"""
+    rack_mass: Annotated[Mass, Field(ge=0.0)] = 32.0
+    """rack with tie rods and the wheels' steering inertia [kg] [PH2004]; co-simulated with a
+    car, 0 (the car has its own rack, tie rods and wheels)"""
     rack_damping: Annotated[Damping, Field(ge=0.0)] = 3920.0
-    """[N*s/m] [PH2004]"""
+    """[N*s/m] [PH2004]; co-simulated with a car, 0 (the car's rack has its own)"""
     pinion_radius: Annotated[Length, Field(gt=0.0)] = 0.0071
     """rack travel per pinion angle [m/rad] [PH2004]; co-simulated with a car, the car's own
     pinion radius is used (its rack and pinion are the car's)"""

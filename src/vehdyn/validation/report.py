@@ -25,7 +25,8 @@ STYLE = ("body{font-family:sans-serif;max-width:64em;margin:auto;padding:0 1em}"
          ".scroll{overflow-x:auto}table{border-collapse:collapse;margin:0.5em 0}"
          "td,th{padding:2px 8px;text-align:right;border-bottom:1px solid #ddd}"
          "th{vertical-align:bottom}td.text,th.text{text-align:left;overflow-wrap:anywhere}"
-         "img{max-width:100%}.fail,.error{color:#b00}.pass{color:#070}.skip{color:#850}")
+         "img{max-width:100%}.fail,.error{color:#b00}.pass{color:#070}.skip{color:#850}"
+         ".compare{color:#555}")
 
 
 def check_unit(quantity: str) -> str:

@@ -47,6 +47,8 @@ class VehdynVehicle(Fmi2Slave):
         self._stop = None
 
     def setup_experiment(self, start_time, stop_time=None, tolerance=None):
+        if start_time != 0.0:  # the scenario's run starts at 0
+            raise ValueError(f"vehdyn vehicle FMUs start at t = 0 s, not {{start_time:g}} s")
         self._stop = stop_time
 
     def exit_initialization_mode(self):

@@ -74,6 +74,9 @@ class VehicleStepper:
         if rack_force:
             if getattr(sim.vehicle, "steering_input", None) is None:
                 raise ValueError(f"{s.name}: its vehicle has no steering rack to push")
+            if s.eps is not None:
+                raise ValueError(f"{s.name}: a rack-force input and the scenario's own EPS "
+                                 "[eps] would both drive the rack: leave one out")
             sim.vehicle.steering_input = sim.vehicle.loads.steering_mode = "rack_force"
         sim.vehicle.set_static_mode(mbs, False)
         sim.vehicle.set_initial_velocities(mbs, s)
@@ -87,6 +90,7 @@ class VehicleStepper:
         self._reached: queue.Queue = queue.Queue()
         self._until = 0.0  # the next communication point [s]
         self._error: str | None = None
+        self._ended = False  # the solve has ended: no more steps
         mbs.SetPreStepUserFunction(self._pre_step)
         self.loop.first_step(mbs)
         self._thread = threading.Thread(target=self._solve, daemon=True)
@@ -103,16 +107,23 @@ class VehicleStepper:
         return self.loop(mbs, t)
 
     def _solve(self) -> None:
-        error, _ = solve_dynamic(self.sim.mbs, self.sim.scenario.solver)
-        self._error = error
-        self._reached.put(_STOP)
+        try:
+            self._error, _ = solve_dynamic(self.sim.mbs, self.sim.scenario.solver, quiet=False)
+        except Exception as exc:  # the master hears of it instead of waiting forever
+            self._error = str(exc)
+        finally:
+            self._reached.put(_STOP)
 
     def _wait(self) -> None:
         reached = self._reached.get()
         if reached is _STOP:
-            raise RuntimeError(f"the vehicle's solver ended at t = {self.time:g} s"
-                               + (f": {self._error}" if self._error else ""))
+            self._ended = True
+            raise RuntimeError(self._end_message())
         self.time = reached
+
+    def _end_message(self) -> str:
+        return (f"the vehicle's solver ended at t = {self.time:g} s"
+                + (f": {self._error}" if self._error else " (its stop time)"))
 
     def advance(self, time: float, step: float, steering: float, throttle: float = 0.0,
                 brake: float = 0.0) -> None:
@@ -121,7 +132,15 @@ class VehicleStepper:
         Raises:
             RuntimeError: the vehicle's solver failed or reached its stop time
         """
-        n = max(1, round(step / self.step))
+        if self._ended:
+            raise RuntimeError(self._end_message())
+        n = round(step / self.step)
+        if n < 1 or abs(n * self.step - step) > 1e-9 * step:
+            raise RuntimeError(f"communication step {step:g} s is not a whole number of the "
+                               f"vehicle's {self.step:g} s steps")
+        if abs(time - self.time) > 1e-6 * self.step:
+            raise RuntimeError(f"asked to step from t = {time:g} s, the vehicle is at "
+                               f"{self.time:g} s")
         self._inputs.put((DriverInputs(float(steering), float(throttle), float(brake)),
                           time + n * self.step))
         self._wait()
@@ -140,7 +159,10 @@ class VehicleStepper:
                 "rack_travel": travel, "rack_velocity": velocity}
 
     def close(self) -> None:
-        """End the solve (its thread) where it is."""
+        """End the solve (its thread) where it is, and the vehicle's own co-simulation."""
         if self._thread.is_alive():
             self._inputs.put(_STOP)
             self._thread.join(timeout=10.0)
+        master = getattr(self.sim.vehicle, "cosimulation", None)
+        if master is not None:
+            master.finish()

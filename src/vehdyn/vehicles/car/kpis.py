@@ -335,7 +335,7 @@ def _groups(ds: xr.Dataset, scenario, params) -> list[tuple]:
                            lambda: course_missing(ds, path.course_start),
                            lambda: course_run_kpis(ds, course, path.course_start, params),
                            lambda _: course_exit_note(ds, course, path.course_start)))
-        if path.kind == "circle" and scenario.eps is None:  # at its constant speed, no ramp
+        if path.kind == "circle":
             groups.append(("ISO 4138 understeer-gradient KPIs", CIRCLE_UNITS,
                            lambda: circle_missing(ds),
                            lambda: circle_kpis(ds, d.path_following.steering_ratio,

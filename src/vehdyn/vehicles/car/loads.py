@@ -109,8 +109,16 @@ class CarLoads:
         yaw_rate = float((r @ v[i + ROTATION])[2])
         _, _, yaw = cardan_angles(r)
         return VehicleState(t, float(pos[0]), float(pos[1]), yaw, float(vb[0]), float(vb[1]),
-                            yaw_rate, float(q[self._sw]),
+                            yaw_rate, self._steering_wheel_angle(q, v),
                             math.hypot(float(v_global[0]), float(v_global[1])))
+
+    def _steering_wheel_angle(self, q, v) -> float:
+        """[rad]; with a co-simulated EPS the car's own wheel is off: the angle the rack's
+        travel corresponds to (the pinion's, through the car's pinion radius)."""
+        if self.steering_mode != "rack_force":
+            return float(q[self._sw])
+        s = self.car.steering
+        return self.rack_state(q, v)[0] / (s.direction * s.params.pinion_radius)
 
     def apply(self, mbs, t: float, q, v, inputs: DriverInputs) -> None:
         """All loads for the step that ends at t [s], from the state (q, v) at its start and

@@ -134,8 +134,7 @@ class CarVehicle:
             self.cosimulation = self._monolithic
         elif scenario.eps is not None:
             steering = self.car.steering
-            eps = scenario.eps.parameters.model_copy(
-                update={"pinion_radius": steering.params.pinion_radius})
+            eps = self.eps_parameters(scenario)
             if scenario.eps.fmu is None:
                 unit: CoSimUnit = EpsUnit(eps, steering.direction)
             else:
@@ -257,16 +256,28 @@ class CarVehicle:
                           self.scenario.driver.steering_mode)
         if self.cosimulation is not None:
             ch.update(eps_channels(self.cosimulation, recorder.time))
+            # the car's column is off: the steering's channels are the EPS's
+            for name, source in (("steering.wheel_angle", "eps.wheel_angle"),
+                                 ("steering.shaft_torque", "eps.sensor_torque"),
+                                 ("steering.wheel_torque", "eps.driver_torque"),
+                                 ("steering.rack_force", "eps.coupling_force")):
+                ch[name] = (ch[source][0], ch[name][1], f"{ch[name][2]} (the EPS's: {source})")
         return ch
 
     def rack_state(self, q, v) -> tuple[float, float]:
         return self.loads.rack_state(q, v)
 
+    def eps_parameters(self, scenario):
+        """The scenario's EPS on this car: the car's pinion radius, and no rack mass or
+        damping of its own (the car's rack, tie rods and wheels carry them)."""
+        return scenario.eps.parameters.model_copy(update={
+            "pinion_radius": self.car.steering.params.pinion_radius, "rack_mass": 0.0,
+            "rack_damping": 0.0})
+
     def _monolithic_eps(self, mbs, scenario) -> MonolithicEps:
         """The scenario's EPS built into the car's system (eps.mode = 'monolithic')."""
         steering, eps = self.car.steering, scenario.eps
-        params = eps.parameters.model_copy(
-            update={"pinion_radius": steering.params.pinion_radius})
+        params = self.eps_parameters(scenario)
         return MonolithicEps(mbs, params, steering.rack_marker, steering.direction,
                              eps.coupling.stiffness, eps.coupling.damping,
                              scenario.solver.step)
@@ -279,5 +290,7 @@ class CarVehicle:
         for j, m in enumerate(self.mounts):
             if m.item not in self._off:
                 v = sampled[(m.item, m.output)]
-                values[:, j] = m.sign * (v[:, 0] if m.component is None else v[:, m.component])
+                k = 0 if m.component is None else m.component
+                # a run that ended before its first sample has no width: NaN
+                values[:, j] = m.sign * v[:, k] if k < v.shape[1] else np.nan
         return values
