@@ -159,6 +159,11 @@ class Simulation:
         if abs(s.solver.recorded_period - s.solver.output_period) > 1e-9 * s.solver.step:
             result.notes.append(f"output period {s.solver.output_period * 1e3:g} ms recorded "
                                 f"every {s.solver.recorded_period * 1e3:g} ms (whole steps)")
+        macro = getattr(master, "macro_step", None)
+        if s.eps is not None and macro is not None and abs(
+                macro - s.eps.macro_step) > 1e-9 * s.solver.step:
+            result.notes.append(f"eps.macro_step {s.eps.macro_step * 1e3:g} ms exchanged "
+                                f"every {macro * 1e3:g} ms (whole steps)")
         if error is not None:
             t_fail = float(rec.time[-1]) if rec.count else 0.0
             why = "interrupted" if error == INTERRUPTED else "the solver failed"

@@ -130,3 +130,12 @@ def test_a_step_steer_through_the_eps_has_its_iso_7401_kpis():
     assert np.isfinite(eps["yaw_rate_steady_state"]) and np.isfinite(eps["yaw_rate_gain"])
     assert eps["yaw_rate_steady_state"] < direct["yaw_rate_steady_state"]
     assert 0.75 * direct["yaw_rate_gain"] < eps["yaw_rate_gain"] < direct["yaw_rate_gain"]
+
+
+def test_a_macro_step_between_two_whole_numbers_of_steps_is_rounded_with_a_note():
+    res = vehdyn.run("sedan_eps_circle_bump", ["solver.end_time=0.2", "eps.macro_step=0.004"])
+    t = res.data["time"].values
+    force = res.data["eps.coupling_force"].values
+    changes = t[1:][np.diff(force) != 0.0]
+    assert np.allclose(np.diff(changes), 0.005, atol=1e-9)  # held over 5 ms (2 steps)
+    assert any("eps.macro_step 4 ms exchanged every 5 ms" in n for n in res.notes)
