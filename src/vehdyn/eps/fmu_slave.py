@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from pythonfmu import Fmi2Causality, Fmi2Slave, Fmi2Variability, Real, String
 
+from vehdyn.cosim.slave_variables import register_reals
 from vehdyn.eps.params import EpsParameters
 from vehdyn.eps.unit import INPUTS, OUTPUTS, EpsUnit
 
@@ -34,12 +35,7 @@ class VehdynEps(Fmi2Slave):
         for name in ("direction", "wheel_angle_start", "rack_travel_start"):
             self.register_variable(Real(name, causality=Fmi2Causality.parameter,
                                         variability=Fmi2Variability.fixed))
-        for name in INPUTS:
-            setattr(self, name, 0.0)
-            self.register_variable(Real(name, causality=Fmi2Causality.input))
-        for name in OUTPUTS:
-            setattr(self, name, 0.0)
-            self.register_variable(Real(name, causality=Fmi2Causality.output))
+        register_reals(self, INPUTS, OUTPUTS)
         self._unit: EpsUnit | None = None
         self._start_time = 0.0
 

@@ -19,8 +19,9 @@ SLAVE = '''"""vehdyn vehicle FMU: {description}"""
 
 from pathlib import Path
 
-from pythonfmu import Fmi2Causality, Fmi2Slave, Real
+from pythonfmu import Fmi2Slave
 
+from vehdyn.cosim.slave_variables import register_reals
 from vehdyn.vehicle_fmu.stepper import INPUTS, OUTPUTS, VehicleStepper
 
 SCENARIO = {scenario!r}
@@ -37,12 +38,7 @@ class VehdynVehicle(Fmi2Slave):
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
-        for name in INPUTS:
-            setattr(self, name, 0.0)
-            self.register_variable(Real(name, causality=Fmi2Causality.input))
-        for name in OUTPUTS:
-            setattr(self, name, 0.0)
-            self.register_variable(Real(name, causality=Fmi2Causality.output))
+        register_reals(self, INPUTS, OUTPUTS)
         self._stepper = None
         self._stop = None
 
