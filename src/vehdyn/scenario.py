@@ -25,7 +25,7 @@ from .driver.spec import DriverSpec
 from .driver.speed_control import SpeedControl
 from .errors import InputError
 from .road.layout import RoadSpec
-from .units import Acceleration, Speed
+from .units import Acceleration, AngularSpeed, Speed
 
 
 class Scenario(Strict):
@@ -40,6 +40,11 @@ class Scenario(Strict):
     solver: SolverParameters = SolverParameters()
     initial_speed: Annotated[Speed, Field(ge=0.0)] = 0.0
     """forward speed at the start [m/s] (wheels rolling freely)"""
+    initial_lateral_velocity: Speed = 0.0
+    """lateral velocity of the CG at the start, vehicle frame, left + [m/s] (a car starting
+    in a turn, e.g. from a measured state)"""
+    initial_yaw_rate: AngularSpeed = 0.0
+    """yaw rate at the start, left + [rad/s]; the whole car turns about its CG"""
     initial_vertical_velocity: Speed = 0.0
     """initial vertical velocity of every body [m/s], e.g. to excite a free vibration"""
     driver: DriverSpec = DriverSpec()

@@ -47,6 +47,7 @@ SI_UNITS = {
     "frequency": "Hz",
     "inverse_speed": "s/m",
     "inverse_length": "1/m",
+    "cornering_stiffness": "N/rad",
 }
 
 
@@ -204,7 +205,7 @@ def quote(value: object, limit: int = 40) -> str:
 
 
 ANGLE_POWERS = {"angle": 1, "angular_speed": 1, "torsional_stiffness": -1,
-                "torsional_damping": -1}
+                "torsional_damping": -1, "cornering_stiffness": -1}
 """the power of the angle in each kind's unit: pint takes angles as dimensionless, so '60 deg
 deg' would pass for an angle and '5 deg' for a ratio; a unit may also leave the angle out
 ('17 kN*m' for '17 kN*m/rad')"""
@@ -290,6 +291,7 @@ Power = Quantity("power")
 Frequency = Quantity("frequency")
 InverseSpeed = Quantity("inverse_speed")
 InverseLength = Quantity("inverse_length")
+CorneringStiffness = Quantity("cornering_stiffness")
 
 
 def _triangle(moments: list[float]) -> list[float]:

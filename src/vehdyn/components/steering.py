@@ -10,6 +10,8 @@ pinion, optional power assist.
 - Angle input: a coordinate constraint holds the steering-wheel angle at the driver's value
   (updated each step); its multiplier is the steering-wheel torque. Torque input: the
   constraint is inactive and the driver's torque is a load on the steering-wheel coordinate.
+  Road-wheel-angle input (a replay of measured wheel angles): a second coordinate constraint
+  holds the rack's travel, the steering wheel follows through the shaft.
 - Power assist: a rack force proportional to the shaft torque (explicit, once per step).
 
 Sign: a positive steering-wheel angle steers left (ISO 8855); `direction` (+1 or -1) maps the
@@ -77,6 +79,7 @@ class Steering:
         wheel_node: steering-wheel angle node [rad]
         shaft: shaft spring (its force output is the shaft torque [N*m])
         angle_constraint: holds the steering-wheel angle (angle input)
+        rack_constraint: holds the rack travel (road-wheel-angle input) [m]
         wheel_torque_load: driver torque on the steering wheel (torque input) [N*m]
         assist_load: power-assist force on the rack [N]
         direction: rack travel per pinion angle sign (+1 or -1)
@@ -88,6 +91,7 @@ class Steering:
     wheel_node: int
     shaft: int
     angle_constraint: int
+    rack_constraint: int
     wheel_torque_load: int
     assist_load: int
     direction: int
@@ -115,7 +119,10 @@ def build_steering(mbs, chassis: Body, params: SteeringParameters, direction: in
         factor1=1.0 / (direction * params.pinion_radius), stiffness=params.shaft_stiffness,
         damping=params.shaft_damping))
     angle = mbs.AddObject(ObjectConnectorCoordinate(markerNumbers=[ground, wheel], offset=0.0))
+    held_rack = mbs.AddObject(ObjectConnectorCoordinate(markerNumbers=[ground, rack_marker],
+                                                        offset=0.0, activeConnector=False))
     torque = mbs.AddLoad(LoadCoordinate(markerNumber=wheel, load=0.0))
     assist = mbs.AddLoad(LoadCoordinate(markerNumber=rack_marker, load=0.0))
-    return Steering(params, rack, rack_marker, node, shaft, angle, torque, assist, direction)
+    return Steering(params, rack, rack_marker, node, shaft, angle, held_rack, torque, assist,
+                    direction)
 

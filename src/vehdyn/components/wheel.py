@@ -13,10 +13,20 @@ from pydantic import Field, ValidationInfo, field_validator
 
 from ..config import Strict
 from ..core.assembly import Body, add_revolute, add_rigid_body, body_inertia
-from ..units import Inertia, Mass
+from ..units import Dimensionless, Inertia, Mass
 
 SPIN_AXIS = (0.0, 1.0, 0.0)
 """the wheel's spin axis in its body frame (and the bearing's axis at design)"""
+
+
+class TireScaling(Strict):
+    """Scaling factors of a wheel's tyre characteristic, 1 = the tyre file (for example
+    identified on a measurement, so that one tyre file serves several fits)."""
+
+    lateral_slope: Annotated[Dimensionless, Field(gt=0.0, le=10.0)] = 1.0
+    """factor on the lateral initial slope dF0 (the cornering stiffness) [-]"""
+    lateral_peak: Annotated[Dimensionless, Field(gt=0.0, le=10.0)] = 1.0
+    """factor on the lateral maximum and sliding forces (the friction in y) [-]"""
 
 
 class WheelParameters(Strict):
@@ -31,6 +41,8 @@ class WheelParameters(Strict):
     tire: str
     """tyre parameter file: a built-in name (models/tires) or a path (relative to the model
     file); resolved to the file's path at load"""
+    tire_scaling: TireScaling = TireScaling()
+    """factors on the tyre's characteristic (tire.model.TireModel.scaled)"""
 
     @field_validator("tire")
     @classmethod

@@ -20,9 +20,13 @@ from .speed_control import PISpeedController, SpeedControl
 class DriverSpec(Strict):
     """Steering (signal or path following) with pedal signals or a speed controller."""
 
-    steering_mode: Literal["angle", "torque"] = "angle"
+    steering_mode: Literal["angle", "torque", "road_wheel_angle"] = "angle"
+    """what the driver sets: the steering-wheel angle, its torque, or the mean road-wheel
+    angle of the first steered axle (a replay of measured wheel angles: the car holds its
+    rack where its steering kinematics put that mean angle)"""
     steering: AngleSignal = AngleSignal()
-    """steering-wheel angle (angle mode, no path following)"""
+    """steering-wheel angle (angle mode, no path following), or the mean road-wheel angle
+    (road_wheel_angle mode) [rad]"""
     steering_torque: TorqueSignal = TorqueSignal()
     """steering-wheel torque (torque mode)"""
     path_following: PathFollowing | None = None
@@ -104,7 +108,7 @@ class DriverRun:
         if self.lateral is not None:
             steer = self.lateral(state, dt)
         else:
-            steer = s.steering(t) if s.steering_mode == "angle" else s.steering_torque(t)
+            steer = s.steering_torque(t) if s.steering_mode == "torque" else s.steering(t)
         self.distance += abs(state.vx) * dt
         brake = s.brake(t)
         if self._speed is not None and brake <= 0.01:  # a replayed residual pressure aside

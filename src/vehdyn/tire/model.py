@@ -61,6 +61,10 @@ class TireModel(Protocol):
         Newton) or 'explicit' (once per step), see solver.coupling."""
         ...
 
+    def scaled(self, tire: Any, scaling: Any) -> Any:
+        """The tyre's parameters with the wheel's scaling factors (a TireScaling) applied."""
+        ...
+
     def cornering_stiffness(self, tire: Any, fz: float) -> float:
         """Initial slope of the lateral force over the slip angle at load fz [N] [N/rad]."""
         ...
@@ -96,6 +100,11 @@ class TMeasy:
 
         return tire_set(mbs, ground, wheels, spin_axis, tires, road, coupling)  # type: ignore[arg-type]
 
+    def scaled(self, tire: Any, scaling: Any) -> Any:
+        from .params import scale_lateral
+
+        return scale_lateral(tire, scaling.lateral_slope, scaling.lateral_peak)
+
     def cornering_stiffness(self, tire: Any, fz: float) -> float:
         from .tmeasy import degressive
 
@@ -121,11 +130,17 @@ def tire_model_of(path: Path, source: str | None = None) -> TireModel:
     return model
 
 
-def load_tires(paths: list[str]) -> tuple[TireModel, list[Any]]:
-    """The tyre model and parameters of each wheel's tyre file; one model for a vehicle."""
+def load_tires(paths: list[str], scalings: list[Any] | None = None
+               ) -> tuple[TireModel, list[Any]]:
+    """The tyre model and parameters of each wheel's tyre file, each with its wheel's
+    scaling factors (a TireScaling per path, None: as the files are); one model for a
+    vehicle."""
     models = [tire_model_of(Path(p)) for p in paths]
     if len({m.tag for m in models}) > 1:
         tags = sorted({m.tag for m in models})
         raise InputError(f"the wheels' tyres use different models {tags}; one vehicle takes "
                          "one tyre model", source=paths[0], key="model")
-    return models[0], [models[0].load(Path(p)) for p in paths]
+    tires = [models[0].load(Path(p)) for p in paths]
+    if scalings is not None:
+        tires = [models[0].scaled(t, k) for t, k in zip(tires, scalings, strict=True)]
+    return models[0], tires

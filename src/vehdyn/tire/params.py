@@ -167,3 +167,18 @@ def load_tire(name_or_path: str | Path, overrides: list[str] | None = None,
 def _load_cached(path: Path, mtime_ns: int) -> TireParameters:
     """The validated file (mtime in the key: an edited file is read again)."""
     return validate(TireParameters, read_toml(path), str(path))
+
+
+def scale_lateral(tire: TireParameters, slope: float, peak: float) -> TireParameters:
+    """The tyre with its lateral characteristic stretched as F'(s) = peak F(s slope / peak)
+    at both loads: the initial slope dF0 times `slope`, the maximum and sliding forces times
+    `peak` at slips times peak / slope, so the curve keeps its shape (the lateral scaling
+    factors of Pacejka's Magic Formula, LKY and LMUY, in TMeasy's terms) [-, -]."""
+    if slope == 1.0 and peak == 1.0:
+        return tire
+    lat, stretch = tire.lateral, peak / slope
+    scaled = lat.model_copy(update={
+        "dF0": [f * slope for f in lat.dF0], "FM": [f * peak for f in lat.FM],
+        "FS": [f * peak for f in lat.FS], "sM": [s * stretch for s in lat.sM],
+        "sS": [s * stretch for s in lat.sS]})
+    return tire.model_copy(update={"lateral": scaled})

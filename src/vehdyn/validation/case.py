@@ -16,7 +16,7 @@ from .. import resources
 from ..config import Strict, read_toml, validate
 from ..errors import InputError
 from ..paths import exists, is_dir, is_file
-from ..units import Real, Time, TimeWindow
+from ..units import CorneringStiffness, Inertia, Length, Mass, Real, Time, TimeWindow
 
 DATA_ENV = "VEHDYN_VALIDATION_DATA"
 """environment variable: a folder searched for data files not found next to their case"""
@@ -79,6 +79,8 @@ class Criteria(Strict):
     max_peak_error: Annotated[Real, Field(gt=0.0)] | None = None
     """relative error of the peak value at most [-]"""
     min_correlation: Annotated[Real, Field(ge=-1.0, le=1.0)] | None = None
+    above_baseline: bool = False
+    """the ISO/TS 18571 rating must exceed the [baseline] model's in every window"""
 
 
 class Comparison(Strict):
@@ -92,17 +94,82 @@ class Comparison(Strict):
     criteria: Criteria = Criteria()
 
 
+class ReplayWindows(Strict):
+    """A record replayed in consecutive windows, each a run of its own from the measured
+    state at its start (the speed, lateral velocity and yaw rate columns of [replay])."""
+
+    start: Time
+    """start of the first window, in the data's time [s]"""
+    length: Annotated[Time, Field(gt=0.0)]
+    """length of each window [s]"""
+    count: Annotated[int, Field(ge=1)]
+    """number of windows"""
+    fitted_on: list[Annotated[int, Field(ge=0)]] = []
+    """windows (0-based) the model's identified values were fitted on: shown, but the
+    criteria judge the others (the held-out windows)"""
+
+    @model_validator(mode="after")
+    def _known_windows(self):
+        if any(k >= self.count for k in self.fitted_on):
+            raise ValueError(f"fitted_on: windows are numbered 0 to {self.count - 1}")
+        return self
+
+    def bounds(self) -> list[tuple[float, float]]:
+        """[start, end] of every window in the data's time [s]."""
+        return [(self.start + k * self.length, self.start + (k + 1) * self.length)
+                for k in range(self.count)]
+
+    @property
+    def held_out(self) -> list[int]:
+        """The windows the criteria judge."""
+        return [k for k in range(self.count) if k not in self.fitted_on]
+
+
 class ReplaySpec(Strict):
     """Measured inputs that drive a car scenario's driver (replaces its steering and speed)."""
 
     steering: ColumnMap | None = None
-    """steering-wheel angle column"""
+    """steering column: the steering-wheel angle, or the mean road-wheel angle when the
+    scenario's driver.steering_mode is 'road_wheel_angle'"""
     speed: ColumnMap | None = None
     """speed column: the target of the driver's speed controller"""
     brake: ColumnMap | None = None
     """brake column: a pedal through brake_full_scale"""
     brake_full_scale: str | None = None
     """the column value of a fully pressed pedal, e.g. '120 bar'"""
+    lateral_velocity: ColumnMap | None = None
+    """lateral velocity of the CG: the car starts (each window) with the measured one"""
+    yaw_rate: ColumnMap | None = None
+    """yaw rate: the car starts (each window) with the measured one"""
+    windows: ReplayWindows | None = None
+    """replay in windows, each from the measured state at its start (None: one run)"""
+
+    @model_validator(mode="after")
+    def _windows_need_a_state(self):
+        if self.windows is not None and self.speed is None:
+            raise ValueError("windows: a window starts from the measured speed: give speed")
+        return self
+
+
+class BaselineSpec(Strict):
+    """A reference model driven by the same measured inputs from the same measured state:
+    the linear single-track model of a published parameter set (whole car)."""
+
+    model: Literal["linear_single_track"] = "linear_single_track"
+    mass: Annotated[Mass, Field(gt=0.0)]
+    """[kg]"""
+    yaw_inertia: Annotated[Inertia, Field(gt=0.0)]
+    """[kg*m^2]"""
+    lf: Annotated[Length, Field(gt=0.0)]
+    """CG to front axle [m]"""
+    lr: Annotated[Length, Field(gt=0.0)]
+    """CG to rear axle [m]"""
+    cf: Annotated[CorneringStiffness, Field(gt=0.0)]
+    """front axle cornering stiffness [N/rad]"""
+    cr: Annotated[CorneringStiffness, Field(gt=0.0)]
+    """rear axle cornering stiffness [N/rad]"""
+    source: str = ""
+    """where the parameter set comes from"""
 
 
 class Parameter(Strict):
@@ -125,15 +192,27 @@ class Parameter(Strict):
 
 
 class IdentifySpec(Strict):
-    """Least-squares identification: fit on the training window, score on the test window."""
+    """Least-squares identification: fit on the training window, score on the test window;
+    or, with replay windows, fit on the training windows of each cross-validation split and
+    score on the others."""
 
     parameters: Annotated[list[Parameter], Field(min_length=1)]
-    train: TimeWindow
+    train: TimeWindow | None = None
     """[start, end] of the training window [s]"""
-    test: TimeWindow
+    test: TimeWindow | None = None
     """[start, end] of the held-out window [s]"""
+    splits: list[Annotated[list[Annotated[int, Field(ge=0)]], Field(min_length=1)]] = []
+    """with [replay.windows]: the training windows (0-based) of each cross-validation split"""
+    channels: list[str] = []
+    """the compared channels the residuals take (empty: all)"""
     max_evaluations: Annotated[int, Field(ge=2)] = 40
-    """simulations at most"""
+    """simulations at most (per split)"""
+
+    @model_validator(mode="after")
+    def _windows_or_splits(self):
+        if not self.splits and (self.train is None or self.test is None):
+            raise ValueError("give train and test windows, or splits of replay windows")
+        return self
 
 
 class Check(Strict):
@@ -169,6 +248,7 @@ class CaseSpec(Strict):
     """'key=value' changes to the scenario (prefix 'model.' for the vehicle)"""
     data: DataSpec | None = None
     replay: ReplaySpec | None = None
+    baseline: BaselineSpec | None = None
     identify: IdentifySpec | None = None
     compare: list[Comparison] = []
     check: list[Check] = []
@@ -184,6 +264,18 @@ class CaseSpec(Strict):
             raise ValueError("[[compare]] needs a scenario and [data]")
         if self.identify is not None and not self.compare:
             raise ValueError("[identify] fits the [[compare]] channels: give some")
+        windows = self.replay.windows if self.replay is not None else None
+        if self.identify is not None and self.identify.splits:
+            if windows is None:
+                raise ValueError("identify.splits: needs [replay.windows]")
+            if any(k >= windows.count for split in self.identify.splits for k in split):
+                raise ValueError(f"identify.splits: windows are numbered 0 to "
+                                 f"{windows.count - 1}")
+        unknown = set(self.identify.channels if self.identify else []) - set(names)
+        if unknown:
+            raise ValueError(f"identify.channels: not compared: {sorted(unknown)}")
+        if any(c.criteria.above_baseline for c in self.compare) and self.baseline is None:
+            raise ValueError("criteria.above_baseline needs a [baseline] model")
         return self
 
 

@@ -28,6 +28,33 @@ class ComparisonResult:
     time: np.ndarray
     measured: np.ndarray
     simulated: np.ndarray
+    window: int | None = None
+    """the replay window (0-based), None for a case of one run"""
+    baseline: np.ndarray | None = None
+    """the baseline model's channel on the same samples (None: no baseline)"""
+    baseline_metrics: dict[str, float] | None = None
+
+    @property
+    def passed(self) -> bool:
+        return not self.failures
+
+    @property
+    def label(self) -> str:
+        """The channel, with its window when there are several, e.g. 'chassis.ay [w3]'."""
+        return self.channel if self.window is None else f"{self.channel} [w{self.window}]"
+
+
+@dataclass
+class WindowedSummary:
+    """A channel of a windowed replay over its held-out windows: the mean of each metric
+    (of the model, and of the baseline when there is one) and the criteria it misses."""
+
+    channel: str
+    windows: list[int]
+    """the held-out windows the means are taken over"""
+    metrics: dict[str, float]
+    baseline_metrics: dict[str, float] | None
+    failures: list[str]
 
     @property
     def passed(self) -> bool:
@@ -69,6 +96,10 @@ class CaseResult:
     wall_time: float = 0.0
     reference: DataSpec | None = None
     """the case's data (what it is, its source), None for a case with scalar checks only"""
+    window_results: list[Result] = field(default_factory=list)
+    """a windowed replay: the run of each window (its time in the data's time)"""
+    summaries: list[WindowedSummary] = field(default_factory=list)
+    """a windowed replay: each channel over the held-out windows"""
 
 
 def _split(overrides: list[str]) -> tuple[list[str], list[str]]:
@@ -76,15 +107,37 @@ def _split(overrides: list[str]) -> tuple[list[str], list[str]]:
     return scen, [o.removeprefix("model.") for o in overrides if o.startswith("model.")]
 
 
-def _table(cmap: ColumnMap, data_file: Path, spec) -> dict:
+def _table(cmap: ColumnMap, data_file: Path, spec, shift: float = 0.0) -> dict:
+    """A replay table of the column, its clock moved by -shift [s] (a window's start)."""
     return {"shape": "table", "table": {
         "file": str(data_file), "column": cmap.column, "unit": cmap.unit, "scale": cmap.scale,
         "offset": cmap.offset, "time_column": spec.time_column, "time_unit": spec.time_unit,
-        "time_from_first_row": spec.time_from_first_row, "time_offset": spec.time_offset}}
+        "time_from_first_row": spec.time_from_first_row,
+        "time_offset": spec.time_offset - shift}}
 
 
-def simulate(case: Case, data_file: Path | None, extra: list[str] | None = None) -> Result:
-    """Run the case's simulation (extra: further 'key=value' overrides, e.g. parameters)."""
+def measured_at(case: Case, data_file: Path, cmap: ColumnMap, time: float) -> float:
+    """The mapped column at the data's time [s] (linear between rows) [SI]."""
+    t, columns = read_measurement(data_file, case.spec.data, [cmap])
+    return float(np.interp(time, t, columns[cmap.column]))
+
+
+def _start_state(case: Case, data_file: Path, data: dict, start: float) -> None:
+    """The scenario starts from the measured speed, lateral velocity and yaw rate at the
+    data's time `start` [s] (those the case measures and the scenario does not set)."""
+    r = case.spec.replay
+    for key, cmap in (("initial_speed", r.speed), ("initial_lateral_velocity",
+                                                   r.lateral_velocity),
+                      ("initial_yaw_rate", r.yaw_rate)):
+        if cmap is not None and key not in data:
+            data[key] = measured_at(case, data_file, cmap, start)
+
+
+def simulate(case: Case, data_file: Path | None, extra: list[str] | None = None,
+             window: tuple[float, float] | None = None) -> Result:
+    """Run the case's simulation (extra: further 'key=value' overrides, e.g. parameters);
+    a replay window [start, end] of the data's time [s] runs from the measured state at its
+    start to its end, its result's time in the data's time."""
     from ..resources import resolve_scenario
     from ..scenario import scenario_from_data
     from ..simulation import Simulation, open_scenario
@@ -100,20 +153,25 @@ def simulate(case: Case, data_file: Path | None, extra: list[str] | None = None)
     data = apply_overrides(read_toml(path), scen_over, COMMAND_LINE)
     driver = data.setdefault("driver", {})
     r = s.replay
+    start = 0.0 if window is None else window[0]
+    if window is not None:
+        data.setdefault("solver", {})["end_time"] = window[1] - window[0]
+    _start_state(case, data_file, data, start if window is not None else
+                 float(read_measurement(data_file, s.data, [])[0][0]))
     if r.steering is not None:
-        driver["steering"] = _table(r.steering, data_file, s.data)
+        driver["steering"] = _table(r.steering, data_file, s.data, start)
     if r.speed is not None:
-        if "initial_speed" not in data:  # start at the measured speed
-            _, first = read_measurement(data_file, s.data, [r.speed])
-            data["initial_speed"] = float(first[r.speed.column][0])
-        speed = _table(r.speed, data_file, s.data)
+        speed = _table(r.speed, data_file, s.data, start)
         data["speed_control"] = {**data.get("speed_control", {"speed": 0.0}),
                                  "profile": speed}
     if r.brake is not None:
-        brake = _table(r.brake, data_file, s.data)
+        brake = _table(r.brake, data_file, s.data, start)
         brake["table"]["full_scale"] = r.brake_full_scale
         driver["brake"] = brake
-    return Simulation(*scenario_from_data(data, path, scen_over, model_over)).run()
+    result = Simulation(*scenario_from_data(data, path, scen_over, model_over)).run()
+    if window is not None:
+        result.data = result.data.assign_coords(time=result.data["time"].values + start)
+    return result
 
 
 def judge(comp: Comparison, metrics: dict[str, float]) -> list[str]:
@@ -183,19 +241,24 @@ def run_checks(case: Case, context: Context) -> list[CheckResult]:
 
 
 def run_case(case: Case, extra: list[str] | None = None, window=None,
-             context: Context | None = None) -> CaseResult:
+             context: Context | None = None, only_windows: list[int] | None = None
+             ) -> CaseResult:
     """Simulate and compare one case (extra overrides; window [s] replaces the comparison
-    windows; context shares scalar computations between cases); a missing data file skips
-    it, an error is reported."""
+    windows; context shares scalar computations between cases; only_windows: of a windowed
+    replay, run only these); a missing data file skips it, an error is reported."""
     t0 = time.perf_counter()
     data_file = case.data_path()
     if case.spec.data is not None and data_file is None:
         return CaseResult(case.name, "skip", case.data_missing_message(),
                           reference=case.spec.data)
-    comps, result = [], None
+    comps, result, runs, summaries = [], None, [], []
+    windows = case.spec.replay.windows if case.spec.replay is not None else None
     try:
         checks = run_checks(case, context or Context())
-        if case.spec.compare:
+        if case.spec.compare and windows is not None:
+            comps, runs = replay_windows(case, data_file, extra, only=only_windows)
+            summaries = summarise_windows(case, comps, windows.held_out)
+        elif case.spec.compare:
             t_meas, columns = read_measurement(data_file, case.spec.data,
                                                [c.measured for c in case.spec.compare])
             result = simulate(case, data_file, extra)
@@ -206,8 +269,76 @@ def run_case(case: Case, extra: list[str] | None = None, window=None,
         return CaseResult(case.name, "error", msg, wall_time=time.perf_counter() - t0,
                           reference=case.spec.data)
     failures = [f for c in comps for f in c.failures]
+    failures += [f for w in summaries for f in w.failures]
     failures += [f"{c.quantity} = {c.value:.4g}, expected {c.expected:.4g} +- {c.tolerance:.2g}"
                  for c in checks if not c.passed]
     status = "fail" if failures else "pass"
-    return CaseResult(case.name, status, "; ".join(failures), comps, checks, result,
-                      time.perf_counter() - t0, reference=case.spec.data)
+    return CaseResult(case.name, status, "; ".join(failures), comps, checks,
+                      result if result is not None else (runs[0] if runs else None),
+                      time.perf_counter() - t0, reference=case.spec.data, window_results=runs,
+                      summaries=summaries)
+
+
+def replay_windows(case: Case, data_file: Path, extra: list[str] | None = None,
+                   only: list[int] | None = None
+                   ) -> tuple[list[ComparisonResult], list[Result]]:
+    """Each replay window (or those in `only`) run from its measured state and compared
+    channel by channel, with the baseline model's channels on the same samples; the failures
+    of a window comparison are its missed above_baseline criteria (the other criteria judge
+    the means: summarise_windows)."""
+    from .baseline import single_track_replay
+
+    s = case.spec
+    r = s.replay
+    maps = [c.measured for c in s.compare] + [m for m in (r.steering, r.speed,
+                                                        r.lateral_velocity, r.yaw_rate) if m]
+    t_meas, columns = read_measurement(data_file, s.data, maps)
+    comps, runs = [], []
+    for k, bounds in enumerate(r.windows.bounds()):
+        if only is not None and k not in only:
+            continue
+        result = simulate(case, data_file, extra, bounds)
+        runs.append(result)
+        keep = (t_meas >= bounds[0] - 1e-9) & (t_meas <= bounds[1] + 1e-9)
+        base = None
+        if s.baseline is not None:
+            start = np.flatnonzero(keep)[0]
+            base = single_track_replay(
+                s.baseline, t_meas[keep], columns[r.speed.column][keep],
+                columns[r.steering.column][keep], columns[r.lateral_velocity.column][start],
+                columns[r.yaw_rate.column][start])
+        for c in s.compare:
+            comp = compare_channel(c, result, t_meas, columns[c.measured.column], bounds,
+                                   s.data.resample)
+            comp.window, comp.failures = k, []
+            if base is not None and c.channel in base:
+                comp.baseline = np.interp(comp.time, t_meas[keep], base[c.channel])
+                comp.baseline_metrics = compare_signals(comp.time, comp.measured, comp.baseline)
+                if c.criteria.above_baseline and not (comp.metrics["iso_overall"]
+                                                      > comp.baseline_metrics["iso_overall"]):
+                    comp.failures.append(
+                        f"{comp.label}: rating {comp.metrics['iso_overall']:.3f} not above the "
+                        f"baseline's {comp.baseline_metrics['iso_overall']:.3f}")
+            comps.append(comp)
+    return comps, runs
+
+
+def _mean_metrics(metrics: list[dict[str, float]]) -> dict[str, float]:
+    return {k: float(np.mean([m[k] for m in metrics])) for k in metrics[0]}
+
+
+def summarise_windows(case: Case, comps: list[ComparisonResult], held_out: list[int]
+                      ) -> list[WindowedSummary]:
+    """Per channel, the mean metrics over the held-out windows that were run, judged by the
+    channel's criteria (the mean ISO/TS 18571 rating against min_rating, and so on)."""
+    out = []
+    for c in case.spec.compare:
+        mine = [x for x in comps if x.channel == c.channel and x.window in held_out]
+        if not mine:
+            continue
+        metrics = _mean_metrics([x.metrics for x in mine])
+        base = [x.baseline_metrics for x in mine if x.baseline_metrics is not None]
+        failures = [f"{f} (mean over the held-out windows)" for f in judge(c, metrics)]
+        out.append(WindowedSummary(c.channel, [x.window for x in mine], metrics,
+                                   _mean_metrics(base) if base else None, failures))
+    return out

@@ -20,6 +20,9 @@ from .assembly import build_car
 from .params import CarParameters
 
 ACTUATOR_STIFFNESS = 1e9  # vertical wheel-centre actuator [N/m]
+RACK_CURVE_ANGLES = np.radians(np.linspace(-20.0, 20.0, 21))
+"""mean road-wheel angles the rack-travel curve spans (beyond, the rack holds its end) [rad]"""
+_rack_curves: dict[str, tuple[np.ndarray, np.ndarray]] = {}
 
 
 class CornerGeometry(NamedTuple):
@@ -97,3 +100,26 @@ class KinematicsRig:
                      if self.car.axle_of[c.name].steered)
         mean = 0.5 * (g.toe[:, first] + g.toe[:, first + 1])
         return float(2.0 * angle / (mean[1] - mean[0]))
+
+
+def rack_travel_curve(params: CarParameters) -> tuple[np.ndarray, np.ndarray]:
+    """Mean road-wheel angle of the first steered axle [rad] (rising) and the rack travel
+    that sets it [m], from the kinematics rig at design height over RACK_CURVE_ANGLES (the
+    steering-wheel sweep that spans them through the ratio at the centre; an unloaded rig, so
+    the shaft is untwisted and the rack travel is direction r_p times the steering-wheel
+    angle). Cached by the geometry: identification runs that change masses or tyres reuse
+    it."""
+    key = params.steering.model_dump_json() + "".join(
+        a.suspension.model_dump_json() + str(a.steered) for a in params.axles)
+    if key not in _rack_curves:
+        rig = KinematicsRig(params)
+        ratio = rig.steering_ratio()
+        wheel = RACK_CURVE_ANGLES * ratio
+        g = rig.steering_sweep(wheel)
+        first = next(k for k, c in enumerate(rig.car.corners.values())
+                     if rig.car.axle_of[c.name].steered)
+        mean = 0.5 * (g.toe[:, first] + g.toe[:, first + 1])
+        s = rig.car.steering
+        order = np.argsort(mean)
+        _rack_curves[key] = (mean[order], (s.direction * s.params.pinion_radius * wheel)[order])
+    return _rack_curves[key]

@@ -303,7 +303,7 @@ def _steers_straight(driver) -> bool:
     """The driver holds the car straight: a straight path, or the wheel held at centre."""
     if driver.path_following is not None:
         return driver.path_following.path.kind == "straight"
-    signal = driver.steering if driver.steering_mode == "angle" else driver.steering_torque
+    signal = driver.steering_torque if driver.steering_mode == "torque" else driver.steering
     return signal.shape == "constant" and signal.value == 0.0
 
 

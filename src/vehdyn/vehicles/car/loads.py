@@ -57,13 +57,18 @@ class CarLoads:
     Args:
         mbs: Exudyn MainSystem, assembled
         car: the built car; tires: the tyre element of all wheels (corner order)
-        steering_mode: 'angle' or 'torque' at the wheel, or 'rack_force' (a co-simulated EPS);
+        steering_mode: 'angle' or 'torque' at the wheel, 'road_wheel_angle' (the rack held
+        where the mean steered angle is the driver's) or 'rack_force' (a co-simulated EPS);
         wind: wind over time; step: time step [s]
+        rack_curve: mean road-wheel angle [rad] and rack travel [m] of the steering's
+        kinematics (kinematics.rack_travel_curve), for 'road_wheel_angle'
     """
 
-    def __init__(self, mbs, car: Car, tires, steering_mode: str, wind: WindSpec, step: float):
+    def __init__(self, mbs, car: Car, tires, steering_mode: str, wind: WindSpec, step: float,
+                 rack_curve: tuple[np.ndarray, np.ndarray] | None = None):
         self.car, self.tires, self.wind, self.step = car, tires, wind, step
         self.steering_mode = steering_mode
+        self.rack_curve = rack_curve
         p = car.params
         corners = list(car.corners.values())
         self._ic = int(mbs.GetNodeODE2Index(car.chassis.node))
@@ -88,6 +93,8 @@ class CarLoads:
         self._state_of = None  # the coordinate array _state was computed from
         mbs.SetObjectParameter(car.steering.angle_constraint, "activeConnector",
                                steering_mode == "angle")
+        mbs.SetObjectParameter(car.steering.rack_constraint, "activeConnector",
+                               steering_mode == "road_wheel_angle")
         # d(T)/dt = (target - T) / tau: the constant part once, the target each step
         mbs.SetObjectParameter(car.engine_object, "systemMatrix",
                                [[-1.0 / p.driveline.engine.time_constant]])
@@ -159,6 +166,10 @@ class CarLoads:
             return
         if self.steering_mode == "angle":
             mbs.SetObjectParameter(s.angle_constraint, "offset", float(inputs.steering))
+        elif self.steering_mode == "road_wheel_angle":
+            angles, travels = self.rack_curve
+            mbs.SetObjectParameter(s.rack_constraint, "offset",
+                                   float(np.interp(inputs.steering, angles, travels)))
         else:
             mbs.SetLoadParameter(s.wheel_torque_load, "load", float(inputs.steering))
         gain = s.params.power_assist_gain

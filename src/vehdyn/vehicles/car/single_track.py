@@ -20,7 +20,8 @@ def car_single_track(params: CarParameters, gravity: float) -> SingleTrack:
     for m, p in mass_points(params):
         yaw_inertia += m * ((p[0] - cg[0]) ** 2 + (p[1] - cg[1]) ** 2)
     loads = rigid_car_wheel_loads(params, gravity)
-    model, tires = load_tires([a.wheel.tire for a in params.axles])
+    model, tires = load_tires([a.wheel.tire for a in params.axles],
+                              [a.wheel.tire_scaling for a in params.axles])
     front, rear = [0.0, 0.0], [0.0, 0.0]  # [stiffness N/rad, stiffness * distance N*m/rad]
     for k, (axle, tire) in enumerate(zip(params.axles, tires, strict=True)):
         stiffness = 2.0 * model.cornering_stiffness(tire, float(loads[2 * k]))

@@ -9,7 +9,7 @@ import numpy as np
 from ...components.aero import aero_loads
 from ...components.driveline import engine_speed, engine_target_torque
 from ...components.wheel import SPIN_AXIS
-from ...core.assembly import TRANSLATION
+from ...core.assembly import ROTATION, TRANSLATION
 from ...core.dae import DaeReport
 from ...core.output_sensors import OutputSensors
 from ...core.recorder import Recorder
@@ -22,10 +22,11 @@ from ...eps.monolithic import MonolithicEps
 from ...eps.unit import INPUTS, OUTPUTS, EpsUnit
 from ...tire.model import load_tires
 from ...vehicle_kind import BuildContext, Channels
-from .assembly import Car, build_car, rigid_car_wheel_loads
+from .assembly import Car, build_car, rigid_car_wheel_loads, whole_car_cg
 from .channels import car_channels, eps_channels, mount_channels
 from .info import car_info
-from .loads import SPIN, CarLoads
+from .kinematics import rack_travel_curve
+from .loads import SPIN, CarLoads, rotation_matrix
 from .params import CarParameters
 from .single_track import car_single_track
 
@@ -46,15 +47,19 @@ class CarVehicle:
         mbs, s = context.mbs, context.scenario
         self.params, self.scenario, self.gravity = params, s, context.gravity
         self.car: Car = build_car(mbs, params, context.gravity, preloads)
-        self.tire_model, self.tire_params = load_tires(
-            [self.car.axle_of[n].wheel.tire for n in self.car.corners])
+        wheels = [self.car.axle_of[n].wheel for n in self.car.corners]
+        self.tire_model, self.tire_params = load_tires([w.tire for w in wheels],
+                                                       [w.tire_scaling for w in wheels])
         self.tires = self.tire_model.element(mbs, self.car.ground, self.car.wheels, SPIN_AXIS,
                                              self.tire_params, context.road,
                                              s.solver.coupling)
         self.mounts = mount_channels(self.car)
         self.steering_input = "rack_force" if s.eps is not None else s.driver.steering_mode
-        """what drives the steering: 'angle' or 'torque' at the wheel, or 'rack_force' from a
-        co-simulated EPS (the car's own column is then off)"""
+        """what drives the steering: 'angle' or 'torque' at the wheel, 'road_wheel_angle'
+        (the rack held by its kinematics) or 'rack_force' from a co-simulated EPS (the car's
+        own column is then off)"""
+        self.rack_curve = (rack_travel_curve(params)
+                           if self.steering_input == "road_wheel_angle" else None)
         self.cosimulation: RackMaster | MonolithicEps | None = None
         self._monolithic = (self._monolithic_eps(mbs, s) if s.eps is not None
                             and s.eps.mode == "monolithic" else None)
@@ -75,7 +80,7 @@ class CarVehicle:
     def bind(self, mbs) -> None:
         self.tires.bind(mbs)
         self.loads = CarLoads(mbs, self.car, self.tires, self.steering_input,
-                              self.scenario.wind, self.scenario.solver.step)
+                              self.scenario.wind, self.scenario.solver.step, self.rack_curve)
 
     # -- static ---------------------------------------------------------------------------
     def set_static_mode(self, mbs, static: bool) -> None:
@@ -88,6 +93,8 @@ class CarVehicle:
             self.tires.set_dynamic(mbs)
             mbs.SetObjectParameter(self.car.steering.angle_constraint, "activeConnector",
                                    self.steering_input == "angle")
+        mbs.SetObjectParameter(self.car.steering.rack_constraint, "activeConnector",
+                               not static and self.steering_input == "road_wheel_angle")
         # with a co-simulated EPS its own column replaces the car's (held for the static solve)
         mbs.SetObjectParameter(self.car.steering.shaft, "activeConnector",
                                static or self.steering_input != "rack_force")
@@ -127,8 +134,8 @@ class CarVehicle:
 
     # -- run ------------------------------------------------------------------------------
     def set_initial_velocities(self, mbs, scenario) -> None:
-        """All bodies at the initial speed along x (and the initial vertical velocity), the
-        wheels rolling at their tyre's dynamic radius; a fresh co-simulation for the run."""
+        """All bodies moving with the car at its initial speed, lateral velocity, yaw rate and
+        vertical velocity (initial_velocities); a fresh co-simulation for the run."""
         if self._monolithic is not None:
             self._monolithic.reset()
             self.cosimulation = self._monolithic
@@ -142,18 +149,37 @@ class CarVehicle:
                     "eps_parameters": eps.model_dump_json(),
                     "direction": float(steering.direction)})
             self.cosimulation = RackMaster(unit, scenario.eps, scenario.solver.step)
-        v0 = scenario.initial_speed
-        v = np.zeros(mbs.systemData.GetODE2Coordinates().shape)
+        v = self.initial_velocities(mbs, scenario.initial_speed,
+                                    scenario.initial_lateral_velocity,
+                                    scenario.initial_yaw_rate,
+                                    scenario.initial_vertical_velocity)
+        mbs.systemData.SetODE2Coordinates_t(v, configuration=exu.ConfigurationType.Initial)
+
+    def initial_velocities(self, mbs, vx: float, vy: float, yaw_rate: float, vz: float
+                           ) -> np.ndarray:
+        """ODE2 velocities of the car moving as one rigid body: its CG at (vx, vy, vz) [m/s]
+        in the (unyawed) vehicle frame, turning at yaw_rate [rad/s] about the vertical through
+        the CG; the wheels rolling at their tyre's dynamic radius on the forward speed of
+        their centre."""
+        q = mbs.systemData.GetODE2Coordinates()
+        v = np.zeros(q.shape)
+        omega = np.array([0.0, 0.0, yaw_rate])
+        chassis = self.car.chassis
+        i = int(mbs.GetNodeODE2Index(chassis.node))
+        cg = whole_car_cg(self.params)[1] + q[i + TRANSLATION]
         for body in self.bodies:
             i = int(mbs.GetNodeODE2Index(body.node))
-            v[i + TRANSLATION] = (v0, 0.0, scenario.initial_vertical_velocity)
-        q = mbs.systemData.GetODE2Coordinates()
+            offset = body.position + q[i + TRANSLATION] - cg
+            v[i + TRANSLATION] = np.array([vx, vy, vz]) + np.cross(omega, offset)
+            # Lie-group nodes: angular velocity in the body frame
+            v[i + ROTATION] = rotation_matrix(q[i + ROTATION]).T @ omega
         radii = self.tires.unloaded_radii
         for wheel, r0 in zip(self.car.wheels, radii, strict=True):
             i = int(mbs.GetNodeODE2Index(wheel.node))
             height = wheel.position[2] + q[i + TRANSLATION[2]]
-            v[i + SPIN] = v0 / ((2.0 * r0 + height) / 3.0)  # Rill's dynamic radius
-        mbs.systemData.SetODE2Coordinates_t(v, configuration=exu.ConfigurationType.Initial)
+            heading = rotation_matrix(q[i + ROTATION])[:, 0]
+            v[i + SPIN] += float(v[i + TRANSLATION] @ heading) / ((2.0 * r0 + height) / 3.0)
+        return v
 
     def driver_view(self) -> DriverView:
         p = self.params

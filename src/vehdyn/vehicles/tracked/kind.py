@@ -23,6 +23,9 @@ class TrackedKind:
         if steered:
             raise InputError("a tracked vehicle of this kind drives straight: no steering "
                              "signal or path following", key="driver")
+        if scenario.initial_lateral_velocity != 0.0 or scenario.initial_yaw_rate != 0.0:
+            raise InputError("a tracked run starts driving straight ahead: no initial lateral "
+                             "velocity or yaw rate", key="initial_yaw_rate")
         if scenario.solver.stop is not None:
             raise InputError("a tracked run keeps its speed: stopping at standstill is for "
                              "car runs", key="solver.stop")
