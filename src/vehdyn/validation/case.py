@@ -207,6 +207,9 @@ class IdentifySpec(Strict):
     """the compared channels the residuals take (empty: all)"""
     max_evaluations: Annotated[int, Field(ge=2)] = 40
     """simulations at most (per split)"""
+    relative_tolerance: Annotated[Real, Field(gt=0.0, lt=1.0)] = 1e-5
+    """Newton tolerance of the fit's runs (solver.relative_tolerance; identify.tight_newton
+    says why tighter than a run's default) [-]"""
 
     @model_validator(mode="after")
     def _windows_or_splits(self):

@@ -15,17 +15,19 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import least_squares
 
-from ..errors import InputError
+from ..errors import InputError, SimulationError
 from .case import Case
 from .measurement import read_measurement, si_factor
 from .runner import CaseResult, run_case, simulate
 
-TIGHT_NEWTON = "solver.relative_tolerance=1e-5"
-"""fits and their scoring run at this Newton tolerance: at the default 1e-4 the output jumps
-by ~1e-4 of its range when a parameter moves by 1e-9, which finite differences would take for
-a slope; at 1e-5 that noise is 1e-3 of what a 1 % difference step moves (1e-8 gave the same
-estimates within 0.1 % of their value on revsted_replay, at twice the cost, and failed to
-converge at 4 ms steps)"""
+def tight_newton(case: Case) -> str:
+    """The override that runs a fit and its scoring at the case's identify.relative_tolerance
+    (default 1e-5): at a run's default 1e-4 the output jumps by ~1e-4 of its range when a
+    parameter moves by 1e-9, which finite differences would take for a slope; at 1e-5 that
+    noise is 1e-3 of what a 1 % difference step moves (1e-8 gave the same estimates within
+    0.1 % of their value on revsted_replay, at twice the cost, and failed to converge at 4 ms
+    steps)."""
+    return f"solver.relative_tolerance={case.spec.identify.relative_tolerance!r}"
 
 POORLY_IDENTIFIED = 0.5
 """a 95 % half-width above this fraction of the estimate flags a parameter"""
@@ -53,6 +55,19 @@ class Identification:
     test: CaseResult | None = None
     evaluations: int = 0
     warnings: list[str] = field(default_factory=list)
+    correlation: np.ndarray | None = None
+    """correlation matrix of the estimates (linearised, from J^T J) [-]"""
+    train_windows: list[int] | None = None
+    """the replay windows fitted on (a cross-validation split), None: a time window"""
+
+
+@dataclass
+class CrossValidation:
+    """One identification per split of the replay windows, each scored on the windows its
+    fit never saw."""
+
+    case: str
+    folds: list[Identification]
 
 
 def _overrides(case: Case, x: np.ndarray) -> list[str]:
@@ -68,10 +83,8 @@ def residuals_for(case: Case, window, progress=None) -> Callable[[np.ndarray], n
     t_meas, columns = read_measurement(data_file, case.spec.data, [c.measured for c in comps])
     keep = (t_meas >= window[0]) & (t_meas <= window[1])
     t = t_meas[keep]
-    # each channel weighs by its spread in the window (floored at 1 % of its record's range)
-    scales = [max(float(np.std(columns[c.measured.column][keep])),
-                  0.01 * float(np.ptp(columns[c.measured.column])), 1e-12) for c in comps]
-    end = [f"solver.end_time={window[1] + 0.05!r}", TIGHT_NEWTON]
+    scales = _channel_scales(comps, columns, keep)
+    end = [f"solver.end_time={window[1] + 0.05!r}", tight_newton(case)]
 
     def residuals(x: np.ndarray) -> np.ndarray:
         res = simulate(case, data_file, [*_overrides(case, x), *end])
@@ -87,6 +100,91 @@ def residuals_for(case: Case, window, progress=None) -> Callable[[np.ndarray], n
     return residuals
 
 
+def _channel_scales(comps, columns, keep) -> list[float]:
+    """Each channel weighs by its spread over the fitted samples (floored at 1 % of its
+    record's range)."""
+    return [max(float(np.std(columns[c.measured.column][keep])),
+                0.01 * float(np.ptp(columns[c.measured.column])), 1e-12) for c in comps]
+
+
+def window_residuals_for(case: Case, windows: list[int], progress=None
+                         ) -> Callable[[np.ndarray], np.ndarray]:
+    """Function of the parameter vector [SI] returning the normalised residuals of the
+    identify.channels over the replay windows (each its own run from the measured state)."""
+    data_file = case.data_path()
+    names = case.spec.identify.channels
+    comps = [c for c in case.spec.compare if not names or c.channel in names]
+    t_meas, columns = read_measurement(data_file, case.spec.data, [c.measured for c in comps])
+    bounds = [case.spec.replay.windows.bounds()[k] for k in windows]
+    keeps = [(t_meas >= a - 1e-9) & (t_meas <= b + 1e-9) for a, b in bounds]
+    scales = _channel_scales(comps, columns, np.logical_or.reduce(keeps))
+
+    def residuals(x: np.ndarray) -> np.ndarray:
+        out = []
+        for window, keep in zip(bounds, keeps, strict=True):
+            res = _window_run(case, data_file, [*_overrides(case, x), tight_newton(case)],
+                              window)
+            for c, scale in zip(comps, scales, strict=True):
+                sim = np.interp(t_meas[keep], res.data["time"].values,
+                                res.data[c.channel].values)
+                out.append((sim - columns[c.measured.column][keep]) / scale)
+        res = np.concatenate(out)
+        if progress is not None:
+            progress(f"training RMS {math.sqrt(float(np.mean(res ** 2))):.4f}")
+        return res
+
+    return residuals
+
+
+def _window_run(case: Case, data_file, overrides: list[str], window):
+    """A window's run; a run the solver gave up on (a car that spun, say) counts with its
+    partial result, its last values held to the window's end: a large residual that steers
+    the fit away rather than ending it."""
+    try:
+        return simulate(case, data_file, overrides, window)
+    except SimulationError as exc:
+        if exc.partial is None or exc.interrupted:
+            raise
+        data = exc.partial.data
+        exc.partial.data = data.assign_coords(time=data["time"].values + window[0])
+        return exc.partial
+
+
+def _fit(case: Case, residuals) -> tuple:
+    """Bounded least squares of the residuals over the case's parameters: (scipy result,
+    estimate [SI], estimates, warnings, correlation)."""
+    spec = case.spec.identify
+    factors = np.array([si_factor(p.unit) for p in spec.parameters])
+    x0 = np.array([p.initial for p in spec.parameters]) * factors
+    lo = np.array([p.lower for p in spec.parameters]) * factors
+    hi = np.array([p.upper for p in spec.parameters]) * factors
+    scale = np.abs(x0) + (x0 == 0.0)
+    # solve in x / scale so that parameters of any unit take comparable steps; a 1 %
+    # difference step stays clear of the simulation's round-off, tight tolerances because
+    # each evaluation is a whole simulation and stopping early costs more than one more step
+    fit = least_squares(lambda z: residuals(z * scale), x0 / scale, bounds=(lo / scale,
+                        hi / scale), diff_step=1e-2, x_scale="jac", ftol=1e-12, xtol=1e-10,
+                        max_nfev=spec.max_evaluations)
+    x = fit.x * scale
+    estimates, warnings, corr = _confidence(case, fit, scale, x0, x)
+    return fit, x, estimates, warnings, corr
+
+
+def cross_validate(case: Case, progress=None) -> CrossValidation:
+    """Fit on the training windows of each of the case's splits and score each fit on the
+    windows it never saw (progress(message) after each simulation)."""
+    folds = []
+    windows = case.spec.replay.windows
+    for split in case.spec.identify.splits:
+        fit, x, estimates, warnings, corr = _fit(case, window_residuals_for(case, split,
+                                                                            progress))
+        held_out = [k for k in range(windows.count) if k not in split]
+        test = run_case(case, [*_overrides(case, x), tight_newton(case)], only_windows=held_out)
+        folds.append(Identification(case.name, estimates, math.sqrt(np.mean(fit.fun**2)),
+                                    test, int(fit.nfev), warnings, corr, list(split)))
+    return CrossValidation(case.name, folds)
+
+
 def identify(case: Case, progress=None) -> Identification:
     """Fit the case's parameters on its training window, score them on the test window.
 
@@ -100,27 +198,20 @@ def identify(case: Case, progress=None) -> Identification:
         missing = "identify" if spec is None else "data"
         raise InputError(f"case {case.name} has no [{missing}] table: nothing to fit",
                          source=str(case.folder / "case.toml"), key=missing)
-    factors = np.array([si_factor(p.unit) for p in spec.parameters])
-    x0 = np.array([p.initial for p in spec.parameters]) * factors
-    lo = np.array([p.lower for p in spec.parameters]) * factors
-    hi = np.array([p.upper for p in spec.parameters]) * factors
-    scale = np.abs(x0) + (x0 == 0.0)
-    residuals = residuals_for(case, spec.train, progress)
-    # solve in x / scale so that parameters of any unit take comparable steps; a 1 %
-    # difference step stays clear of the simulation's round-off, tight tolerances because
-    # each evaluation is a whole simulation and stopping early costs more than one more step
-    fit = least_squares(lambda z: residuals(z * scale), x0 / scale, bounds=(lo / scale,
-                        hi / scale), diff_step=1e-2, x_scale="jac", ftol=1e-12, xtol=1e-10,
-                        max_nfev=spec.max_evaluations)
-    x = fit.x * scale
-    estimates, warnings = _confidence(case, fit, scale, x0, x)
-    test = run_case(case, [*_overrides(case, x), TIGHT_NEWTON], window=spec.test)
+    if spec.splits:
+        raise InputError(f"case {case.name} fits replay windows in splits: use "
+                         "cross_validate", source=str(case.folder / "case.toml"),
+                         key="identify.splits")
+    fit, x, estimates, warnings, corr = _fit(case, residuals_for(case, spec.train, progress))
+    test = run_case(case, [*_overrides(case, x), tight_newton(case)], window=spec.test)
     return Identification(case.name, estimates, math.sqrt(np.mean(fit.fun**2)), test,
-                          int(fit.nfev), warnings)
+                          int(fit.nfev), warnings, corr)
 
 
-def _confidence(case: Case, fit, scale, x0, x) -> tuple[list[Estimate], list[str]]:
-    """95 % half-widths from s^2 (J^T J)^-1 of the scaled problem."""
+def _confidence(case: Case, fit, scale, x0, x
+                ) -> tuple[list[Estimate], list[str], np.ndarray | None]:
+    """95 % half-widths from s^2 (J^T J)^-1 of the scaled problem, and the correlation
+    matrix of the estimates (None when J^T J is singular)."""
     n, p = fit.fun.size, x.size
     s2 = float(fit.fun @ fit.fun) / max(n - p, 1)
     jtj = fit.jac.T @ fit.jac
@@ -129,8 +220,12 @@ def _confidence(case: Case, fit, scale, x0, x) -> tuple[list[Estimate], list[str
     if not np.isfinite(cond) or cond > 1e10:
         warnings.append(f"J^T J is near singular (condition {cond:.1e}): the parameters are "
                         "not separately identifiable from these signals")
+    corr = None
     if np.isfinite(cond) and cond <= 1e10:
-        half = 1.96 * np.sqrt(np.clip(np.diag(np.linalg.inv(jtj) * s2), 0.0, None)) * scale
+        cov = np.linalg.inv(jtj) * s2
+        sd = np.sqrt(np.clip(np.diag(cov), 0.0, None))
+        half = 1.96 * sd * scale
+        corr = cov / np.outer(np.where(sd > 0, sd, 1.0), np.where(sd > 0, sd, 1.0))
     else:  # a direction the data do not see: no finite interval
         half = np.full(p, np.inf)
     out = []
@@ -140,4 +235,4 @@ def _confidence(case: Case, fit, scale, x0, x) -> tuple[list[Estimate], list[str
             warn = f"poorly identifiable: +-{h:.3g} on {v:.3g}"
             warnings.append(f"{spec_p.key}: {warn}")
         out.append(Estimate(spec_p.key, float(v0), float(v), float(h), warn))
-    return out, warnings
+    return out, warnings, corr
