@@ -20,6 +20,7 @@ from .case import Case
 from .measurement import read_measurement, si_factor
 from .runner import CaseResult, run_case, simulate
 
+
 def tight_newton(case: Case) -> str:
     """The override that runs a fit and its scoring at the case's identify.relative_tolerance
     (default 1e-5): at a run's default 1e-4 the output jumps by ~1e-4 of its range when a
