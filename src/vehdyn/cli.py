@@ -317,9 +317,9 @@ def _write_report(folder: Path | None, results, fit=None) -> None:
 def identify_case(
         case: Annotated[str, typer.Argument(help="case name or folder with an \\[identify] table")],
         report: ReportOption = None, quiet: QuietOption = False) -> None:
-    """Fit the case's parameters (least squares) on its training window; print estimates
-    with 95 % confidence intervals and the scores on the held-out window; exit 1 when the
-    held-out scores miss the case's criteria."""
+    """Fit the case's parameters (least squares) on its training window, or on the training
+    windows of each cross-validation split; print estimates with 95 % confidence intervals
+    and the scores on the held-out windows; exit 1 when they miss the case's criteria."""
     from .validation.case import load_case
     from .validation.identify import identify
     from .validation.report import table_lines
@@ -332,7 +332,11 @@ def identify_case(
         if loaded.data_path() is None:
             typer.echo(f"skipped: {loaded.data_missing_message()}", err=True)
             raise typer.Exit(0)
-        step = StepReporter("identify", loaded.spec.identify.max_evaluations, quiet)
+        spec = loaded.spec.identify
+        if spec.splits:
+            _cross_validate(loaded, report, quiet)
+            return
+        step = StepReporter("identify", spec.max_evaluations * (1 + len(spec.parameters)), quiet)
         try:
             fit = identify(loaded, progress=step)
         except (ValueError, KeyError) as exc:  # e.g. a unit or channel the data lacks
@@ -341,16 +345,47 @@ def identify_case(
             step.close()
     typer.echo(f"{fit.case}: {fit.evaluations} simulations, training residual RMS "
                f"{fit.train_rms:.3f} (normalised)")
-    for e in fit.estimates:
-        typer.echo(f"  {e.key} = {e.value:.6g} +- {e.half_width:.3g} (95 %, SI), start "
-                   f"{e.initial:.6g}{'  WARNING ' + e.warning if e.warning else ''}")
-    for w in fit.warnings:
-        typer.echo(f"warning: {w}", err=True)
+    _echo_estimates(fit)
     typer.echo("held-out window:")
     for line in table_lines([fit.test]):
         typer.echo(line)
     _write_report(report, [fit.test], fit)
     if fit.test.status in ("fail", "error"):
+        raise typer.Exit(EXIT_FAILED)
+
+
+def _echo_estimates(fit) -> None:
+    for e in fit.estimates:
+        typer.echo(f"  {e.key} = {e.value:.6g} +- {e.half_width:.3g} (95 %, SI), start "
+                   f"{e.initial:.6g}{'  WARNING ' + e.warning if e.warning else ''}")
+    for w in fit.warnings:
+        typer.echo(f"warning: {w}", err=True)
+
+
+def _cross_validate(case, report: Path | None, quiet: bool) -> None:
+    """Fit each split of the case's replay windows, score it on the others; print the
+    estimates and the held-out ratings; exit 1 when a split misses the criteria."""
+    from .validation.identify import cross_validate
+    from .validation.report import table_lines
+
+    spec = case.spec.identify
+    per_fit = spec.max_evaluations * (1 + len(spec.parameters))
+    step = StepReporter("identify", per_fit * len(spec.splits), quiet)
+    try:
+        cv = cross_validate(case, progress=step)
+    except (ValueError, KeyError) as exc:
+        raise fail(f"{case.name}: {exc}", EXIT_FAILED) from None
+    finally:
+        step.close()
+    for k, fit in enumerate(cv.folds):
+        trained = " ".join(f"w{w}" for w in fit.train_windows)
+        typer.echo(f"{case.name} split {k} (fitted on {trained}): {fit.evaluations} residual "
+                   f"evaluations, training residual RMS {fit.train_rms:.3f} (normalised)")
+        _echo_estimates(fit)
+        for line in table_lines([fit.test]):
+            typer.echo(line)
+    _write_report(report, [f.test for f in cv.folds], cv)
+    if any(f.test.status in ("fail", "error") for f in cv.folds):
         raise typer.Exit(EXIT_FAILED)
 
 

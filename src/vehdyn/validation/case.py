@@ -206,7 +206,8 @@ class IdentifySpec(Strict):
     channels: list[str] = []
     """the compared channels the residuals take (empty: all)"""
     max_evaluations: Annotated[int, Field(ge=2)] = 40
-    """simulations at most (per split)"""
+    """evaluations of the residuals at most (per split); each finite-difference Jacobian
+    between them costs one more simulation per parameter"""
     relative_tolerance: Annotated[Real, Field(gt=0.0, lt=1.0)] = 1e-5
     """Newton tolerance of the fit's runs (solver.relative_tolerance; identify.tight_newton
     says why tighter than a run's default) [-]"""

@@ -181,6 +181,7 @@ def cross_validate(case: Case, progress=None) -> CrossValidation:
                                                                             progress))
         held_out = [k for k in range(windows.count) if k not in split]
         test = run_case(case, [*_overrides(case, x), tight_newton(case)], only_windows=held_out)
+        test.name = f"{case.name} split {len(folds)}"
         folds.append(Identification(case.name, estimates, math.sqrt(np.mean(fit.fun**2)),
                                     test, int(fit.nfev), warnings, corr, list(split)))
     return CrossValidation(case.name, folds)

@@ -44,7 +44,8 @@ def reference_label(result: CaseResult) -> str:
 
 def table_lines(results: list[CaseResult]) -> list[str]:
     """One line per compared channel and per scalar check (and per skipped or failed case)."""
-    width = max([24, *(len(c.channel) for r in results for c in r.comparisons),
+    width = max([24, *(len(c.label) for r in results for c in r.comparisons),
+                 *(len(f"{s.channel} [held-out mean]") for r in results for s in r.summaries),
                  *(len(c.quantity) for r in results for c in r.checks)])
     head = f"{'case':28s} {'channel':{width}s} {'rating':>7s} {'nrmse':>7s} {'corr':>6s} " \
            f"{'peak':>7s} {'dt_pk':>6s}  verdict"
@@ -62,10 +63,21 @@ def table_lines(results: list[CaseResult]) -> list[str]:
                        f"{'':>6s}  {r.status.upper()}: {r.message}")
         for c in r.comparisons:
             m = c.metrics
-            out.append(f"{r.name:28s} {c.channel:{width}s} {m['iso_overall']:7.3f} "
+            base = (f" (linear {c.baseline_metrics['iso_overall']:.3f})"
+                    if c.baseline_metrics else "")
+            out.append(f"{r.name:28s} {c.label:{width}s} {m['iso_overall']:7.3f} "
                        f"{m['nrmse']:7.3f} {m['correlation']:6.3f} "
                        f"{m['peak_value_error']:+7.3f} "
-                       f"{m['peak_time_error']:+6.2f}  {'pass' if c.passed else 'FAIL'}")
+                       f"{m['peak_time_error']:+6.2f}  {'pass' if c.passed else 'FAIL'}{base}")
+        for s in r.summaries:
+            m = s.metrics
+            base = (f" (linear {s.baseline_metrics['iso_overall']:.3f})"
+                    if s.baseline_metrics else "")
+            label = f"{s.channel} [held-out mean]"
+            out.append(f"{r.name:28s} {label:{width}s} {m['iso_overall']:7.3f} "
+                       f"{m['nrmse']:7.3f} {m['correlation']:6.3f} "
+                       f"{m['peak_value_error']:+7.3f} "
+                       f"{m['peak_time_error']:+6.2f}  {'pass' if s.passed else 'FAIL'}{base}")
     return out
 
 
@@ -152,6 +164,32 @@ def _estimates_html(fit) -> list[str]:
             "<p>Scores below: the held-out window with the estimates.</p>"]
 
 
+def _windowed_html(r: CaseResult) -> list[str]:
+    """A replay in windows: its window table, track, tyre and window figures."""
+    from .measurement import read_measurement
+    from .runner import case_parameters
+    from .track_report import windowed_sections
+
+    case = r.case
+    replay = case.spec.replay
+    maps = [replay.speed, replay.lateral_velocity, replay.yaw_rate]
+    measured = None
+    if all(maps):
+        t, columns = read_measurement(case.data_path(), case.spec.data, maps)
+        measured = {"time": t, "vx": columns[maps[0].column], "vy": columns[maps[1].column],
+                    "yaw_rate": columns[maps[2].column]}
+    params = prior = None
+    if case.spec.scenario is not None:
+        params = case_parameters(case, r.overrides)
+        if hasattr(params, "axles"):
+            prior = case_parameters(case, [*r.overrides, *(
+                f"model.axles.{k}.wheel.tire_scaling.{f}=1.0" for k in range(len(params.axles))
+                for f in ("lateral_slope", "lateral_peak"))])
+        else:
+            params = None
+    return windowed_sections(r, replay.windows.fitted_on, measured, params, prior)
+
+
 def write_html(results: list[CaseResult], folder: Path, identification=None) -> Path:
     """Write folder/index.html (figures embedded; with an identification, its estimates)
     and return its path."""
@@ -161,7 +199,11 @@ def write_html(results: list[CaseResult], folder: Path, identification=None) -> 
     parts = ["<!doctype html><html><head><meta charset='utf-8'><title>"
              f"{title}</title><style>{STYLE}</style></head><body><h1>{title}</h1>",
              _summary_html(results)]
-    if identification is not None:
+    if identification is not None and hasattr(identification, "folds"):
+        from .track_report import cross_validation_html
+
+        parts += cross_validation_html(identification)
+    elif identification is not None:
         parts += _estimates_html(identification)
     for r in results:
         parts.append(f"<h2 id='{html.escape(r.name)}'>{html.escape(r.name)}: "
@@ -170,6 +212,9 @@ def write_html(results: list[CaseResult], folder: Path, identification=None) -> 
             parts.append(f"<p>{html.escape(r.message)}</p>")
         if r.checks:
             parts.append(_checks_html(r.checks))
+        if r.window_results:
+            parts += _windowed_html(r)
+            continue
         if r.comparisons:
             parts.append(_comparisons_html(r.comparisons))
         for c in r.comparisons:

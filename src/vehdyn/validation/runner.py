@@ -100,6 +100,10 @@ class CaseResult:
     """a windowed replay: the run of each window (its time in the data's time)"""
     summaries: list[WindowedSummary] = field(default_factory=list)
     """a windowed replay: each channel over the held-out windows"""
+    case: Case | None = None
+    """the case that was run"""
+    overrides: list[str] = field(default_factory=list)
+    """the overrides it ran with (e.g. identified values)"""
 
 
 def _split(overrides: list[str]) -> tuple[list[str], list[str]]:
@@ -131,6 +135,18 @@ def _start_state(case: Case, data_file: Path, data: dict, start: float) -> None:
                       ("initial_yaw_rate", r.yaw_rate)):
         if cmap is not None and key not in data:
             data[key] = measured_at(case, data_file, cmap, start)
+
+
+def case_parameters(case: Case, extra: list[str] | None = None):
+    """The vehicle parameters the case's scenario runs with (its overrides and extra)."""
+    from ..resources import resolve_scenario
+    from ..scenario import scenario_from_data
+
+    local = case.folder / case.spec.scenario
+    path = local if local.is_file() else resolve_scenario(case.spec.scenario)
+    scen_over, model_over = _split([*case.spec.scenario_overrides, *(extra or [])])
+    data = apply_overrides(read_toml(path), scen_over, COMMAND_LINE)
+    return scenario_from_data(data, path, scen_over, model_over)[1]
 
 
 def simulate(case: Case, data_file: Path | None, extra: list[str] | None = None,
@@ -245,7 +261,8 @@ def run_case(case: Case, extra: list[str] | None = None, window=None,
              ) -> CaseResult:
     """Simulate and compare one case (extra overrides; window [s] replaces the comparison
     windows; context shares scalar computations between cases; only_windows: of a windowed
-    replay, run only these); a missing data file skips it, an error is reported."""
+    replay, run only these, and judge their means as held out); a missing data file skips
+    it, an error is reported."""
     t0 = time.perf_counter()
     data_file = case.data_path()
     if case.spec.data is not None and data_file is None:
@@ -257,7 +274,9 @@ def run_case(case: Case, extra: list[str] | None = None, window=None,
         checks = run_checks(case, context or Context())
         if case.spec.compare and windows is not None:
             comps, runs = replay_windows(case, data_file, extra, only=only_windows)
-            summaries = summarise_windows(case, comps, windows.held_out)
+            # the windows a caller picks are the ones it holds out (a cross-validation split)
+            summaries = summarise_windows(case, comps, windows.held_out if only_windows is None
+                                          else only_windows)
         elif case.spec.compare:
             t_meas, columns = read_measurement(data_file, case.spec.data,
                                                [c.measured for c in case.spec.compare])
@@ -276,7 +295,7 @@ def run_case(case: Case, extra: list[str] | None = None, window=None,
     return CaseResult(case.name, status, "; ".join(failures), comps, checks,
                       result if result is not None else (runs[0] if runs else None),
                       time.perf_counter() - t0, reference=case.spec.data, window_results=runs,
-                      summaries=summaries)
+                      summaries=summaries, case=case, overrides=list(extra or []))
 
 
 def replay_windows(case: Case, data_file: Path, extra: list[str] | None = None,
