@@ -274,7 +274,8 @@ ReportOption = Annotated[Path | None, typer.Option("--report", help="folder for 
 @app.command("validate")
 def validate_cases(
         cases: Annotated[list[str] | None, typer.Argument(
-            help="case names or folders (default: all shipped cases)")] = None,
+            help="case names or folders (default: the shipped cases but the long ones, "
+                 "which run when named)")] = None,
         report: ReportOption = None, quiet: QuietOption = False) -> None:
     """Run validation cases, print their metrics; exit 1 when a case fails its criteria."""
     from .validation.case import load_case, shipped_cases
@@ -284,7 +285,11 @@ def validate_cases(
 
     with user_errors():
         writable_folder(report, "--report")
-        selected = [load_case(c) for c in cases] if cases else shipped_cases()
+        selected = [load_case(c) for c in cases] if cases else shipped_cases(include_long=False)
+        if not cases:
+            long = [c.name for c in shipped_cases() if not c.spec.run_by_default]
+            if long:
+                typer.echo(f"not run unless named (long): {', '.join(long)}", err=True)
         context = Context()
         step = StepReporter("validate", len(selected), quiet)
         results = []

@@ -14,7 +14,7 @@ pytestmark = pytest.mark.slow
 def test_all_shipped_cases_pass_and_write_a_report(tmp_path):
     res = CliRunner().invoke(app, ["validate", "--report", str(tmp_path / "report")])
     assert res.exit_code == 0, res.output
-    names = [c.name for c in shipped_cases()]
+    names = [c.name for c in shipped_cases(include_long=False)]
     for name in names:
         assert name in res.output
     assert "FAIL" not in res.output and "ERROR" not in res.output

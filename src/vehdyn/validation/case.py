@@ -246,6 +246,8 @@ class CaseSpec(Strict):
 
     name: str
     description: str = ""
+    run_by_default: bool = True
+    """False: a long case `vehdyn validate` runs only when named"""
     scenario: str | None = None
     """built-in scenario name or a path relative to the case folder"""
     scenario_overrides: list[str] = []
@@ -365,7 +367,9 @@ def load_case(name_or_path: str | Path) -> Case:
     return Case(validate(CaseSpec, read_toml(path), str(path), base=path.parent), path.parent)
 
 
-def shipped_cases() -> list[Case]:
-    """All cases in the validation folder, by name."""
+def shipped_cases(include_long: bool = True) -> list[Case]:
+    """All cases in the validation folder, by name (include_long: also those with
+    run_by_default = false)."""
     folder = cases_folder()
-    return [load_case(p.parent) for p in sorted(folder.glob("*/case.toml"))]
+    cases = [load_case(p.parent) for p in sorted(folder.glob("*/case.toml"))]
+    return [c for c in cases if include_long or c.spec.run_by_default]

@@ -1,0 +1,90 @@
+"""Parts of the race-track replay: the tyres' lateral scaling, the linear single-track
+baseline, the dead-reckoned track, the case schema of windows and splits."""
+
+import numpy as np
+import pytest
+
+from vehdyn.config import validate
+from vehdyn.tire.evaluate import flat_road_forces
+from vehdyn.tire.params import load_tire, resolve_tire, scale_lateral
+from vehdyn.validation.baseline import single_track_replay
+from vehdyn.validation.case import BaselineSpec, CaseSpec
+from vehdyn.validation.track_report import track_xy
+
+
+@pytest.fixture(scope="module")
+def tire():
+    return load_tire(resolve_tire("racing_7.00_15", None))
+
+
+def test_lateral_scaling_scales_the_slope_and_the_peak_and_stretches_the_peak_slip(tire):
+    slope, peak = 1.3, 0.8
+    scaled = scale_lateral(tire, slope, peak)
+    fz = tire.FzN
+    small = np.radians(0.002)
+    ratio = (flat_road_forces(scaled, fz, 0.0, small).fy
+             / flat_road_forces(tire, fz, 0.0, small).fy)
+    assert ratio == pytest.approx(slope, rel=1e-3)
+    alpha = np.radians(np.linspace(0.0, 25.0, 5001))
+    before = flat_road_forces(tire, np.full_like(alpha, fz), 0.0, alpha).fy
+    after = flat_road_forces(scaled, np.full_like(alpha, fz), 0.0, alpha).fy
+    assert after.max() / before.max() == pytest.approx(peak, rel=1e-3)
+    # F'(s) = peak F(s slope / peak): the maximum moves to peak / slope times the slip
+    s_before, s_after = np.tan(alpha[before.argmax()]), np.tan(alpha[after.argmax()])
+    assert s_after / s_before == pytest.approx(peak / slope, rel=0.01)
+    assert scale_lateral(tire, 1.0, 1.0) is tire
+
+
+def test_linear_single_track_replay_reaches_its_steady_yaw_rate():
+    spec = BaselineSpec(mass=982.0, yaw_inertia=1605.0, lf=1.33, lr=1.07, cf=7e4, cr=1.2e5)
+    t = np.arange(0.0, 10.0, 0.01)
+    v, delta = 30.0, 0.02
+    out = single_track_replay(spec, t, np.full_like(t, v), np.full_like(t, delta), 0.0, 0.0)
+    wheelbase = spec.lf + spec.lr
+    understeer = spec.mass / wheelbase * (spec.lr / spec.cf - spec.lf / spec.cr)
+    r = v * delta / (wheelbase + understeer * v**2)  # steady state: delta = L / R + K a_y
+    assert out["chassis.yaw_rate"][-1] == pytest.approx(r, rel=1e-6)
+    assert out["chassis.ay"][-1] == pytest.approx(v * r, rel=1e-6)
+    # the sideslip of the steady turn: vy = (lr - m v^2 lf / (cr L)) r
+    vy = (spec.lr - spec.mass * v**2 * spec.lf / (spec.cr * wheelbase)) * r
+    assert out["chassis.vy"][-1] == pytest.approx(vy, rel=1e-5)
+
+
+def test_a_steady_turn_dead_reckons_to_a_closed_circle():
+    v, r = 20.0, 0.25
+    t = np.linspace(0.0, 2.0 * np.pi / r, 20001)
+    x, y = track_xy(t, np.full_like(t, v), np.zeros_like(t), np.full_like(t, r))
+    assert np.hypot(x[-1], y[-1]) < 1e-3 * v / r
+    assert np.max(y) == pytest.approx(2.0 * v / r, rel=1e-6)  # the diameter, to the left
+
+
+def _case(**changes) -> dict:
+    data = {"name": "w", "scenario": "s.toml", "data": {"file": "d.csv"},
+            "replay": {"speed": {"column": "v", "unit": "m/s"},
+                       "windows": {"start": 0.0, "length": 10.0, "count": 3}},
+            "compare": [{"channel": "chassis.yaw_rate", "measured": {"column": "r"}}]}
+    data.update(changes)
+    return data
+
+
+def test_windows_split_into_held_out_and_fitted():
+    spec = validate(CaseSpec, _case(), "case.toml")
+    w = spec.replay.windows
+    assert w.bounds() == [(0.0, 10.0), (10.0, 20.0), (20.0, 30.0)]
+    w2 = validate(CaseSpec, _case(replay={"speed": {"column": "v", "unit": "m/s"}, "windows": {
+        "start": 0.0, "length": 10.0, "count": 3, "fitted_on": [1]}}), "case.toml")
+    assert w2.replay.windows.held_out == [0, 2]
+
+
+@pytest.mark.parametrize("changes, key", [
+    ({"identify": {"parameters": [{"key": "model.x", "initial": 1, "lower": 0, "upper": 2}],
+                   "splits": [[0, 3]]}}, "identify"),
+    ({"compare": [{"channel": "chassis.ay", "measured": {"column": "a"},
+                   "criteria": {"above_baseline": True}}]}, "baseline"),
+])
+def test_splits_and_baselines_are_checked(changes, key):
+    from vehdyn.errors import InputError
+
+    with pytest.raises(InputError) as info:
+        validate(CaseSpec, _case(**changes), "case.toml")
+    assert key in info.value.one_line()
