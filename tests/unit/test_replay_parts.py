@@ -88,3 +88,15 @@ def test_splits_and_baselines_are_checked(changes, key):
     with pytest.raises(InputError) as info:
         validate(CaseSpec, _case(**changes), "case.toml")
     assert key in info.value.one_line()
+
+
+def test_override_keys_resolve_to_the_model_values():
+    from vehdyn.resources import resolve_model
+    from vehdyn.scenario import load_model
+    from vehdyn.validation.track_report import value_at
+
+    car = load_model(resolve_model("ferrari_250lm"))
+    assert value_at(car, "axles.rear.wheel.tire_scaling.lateral_slope") == \
+        car.axles[1].wheel.tire_scaling.lateral_slope
+    assert value_at(car, "chassis.cg.2") == car.chassis.cg[2]
+    assert value_at(car, "axles.0.steered") is True

@@ -167,6 +167,33 @@ def tire_png(params, prior) -> str:
     return png(fig)
 
 
+def value_at(obj, key: str):
+    """The value at a dotted override key of a validated object: fields by name, list items
+    by index or by their `name` ('axles.rear.wheel.tire_scaling.lateral_slope',
+    'chassis.cg.2')."""
+    for part in key.split("."):
+        if isinstance(obj, list | tuple):
+            obj = obj[int(part)] if part.isdigit() else next(
+                x for x in obj if getattr(x, "name", None) == part)
+        else:
+            obj = getattr(obj, part)
+    return obj
+
+
+def identified_html(case, params) -> str:
+    """The model's values of the parameters the case identifies, with their bounds (SI)."""
+    from ..units import unit_factor
+    from .report import _table
+
+    rows = []
+    for p in case.spec.identify.parameters:
+        factor = unit_factor(p.unit) if p.unit else 1.0
+        value = value_at(params, p.key.removeprefix("model."))
+        rows.append([html.escape(p.key), f"{value:.5g}", f"{p.initial * factor:.5g}",
+                     f"{p.lower * factor:.5g} to {p.upper * factor:.5g}"])
+    return _table(["parameter (SI)", "in the model", "fit's start", "bounds"], rows)
+
+
 def windowed_sections(result: CaseResult, fitted_on: list[int], measured: dict,
                       params=None, prior=None) -> list[str]:
     """HTML of a windowed case: the table, the track figure, the tyres, one figure per
@@ -178,6 +205,9 @@ def windowed_sections(result: CaseResult, fitted_on: list[int], measured: dict,
     if measured is not None:
         parts.append(img(track_png(result, measured["time"], measured["vx"], measured["vy"],
                                    measured["yaw_rate"]), "track coloured by the error"))
+    if params is not None and result.case is not None and result.case.spec.identify:
+        parts += ["<h3>Identified values the case runs with (see the model file for the "
+                  "fit's provenance)</h3>", identified_html(result.case, params)]
     if params is not None:
         parts += ["<h3>Tyre lateral characteristics before and after the fit</h3>",
                   img(tire_png(params, prior), "tyre characteristics"),
