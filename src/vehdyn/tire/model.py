@@ -62,7 +62,8 @@ class TireModel(Protocol):
         ...
 
     def scaled(self, tire: Any, scaling: Any) -> Any:
-        """The tyre's parameters with the wheel's scaling factors (a TireScaling) applied."""
+        """The tyre's parameters with the wheel's scaling factors (a TireScaling) applied
+        (optional: a model without it refuses factors other than 1)."""
         ...
 
     def cornering_stiffness(self, tire: Any, fz: float) -> float:
@@ -141,6 +142,11 @@ def load_tires(paths: list[str], scalings: list[Any] | None = None
         raise InputError(f"the wheels' tyres use different models {tags}; one vehicle takes "
                          "one tyre model", source=paths[0], key="model")
     tires = [models[0].load(Path(p)) for p in paths]
-    if scalings is not None:
-        tires = [models[0].scaled(t, k) for t, k in zip(tires, scalings, strict=True)]
+    for i, k in enumerate(scalings or []):
+        if k.lateral_slope == 1.0 and k.lateral_peak == 1.0:
+            continue
+        if not hasattr(models[0], "scaled"):  # a plug-in model without scaling factors
+            raise InputError(f"tyre model {models[0].tag!r} takes no tire_scaling",
+                             source=paths[i], key="tire_scaling")
+        tires[i] = models[0].scaled(tires[i], k)
     return models[0], tires

@@ -173,7 +173,9 @@ def scale_lateral(tire: TireParameters, slope: float, peak: float) -> TireParame
     """The tyre with its lateral characteristic stretched as F'(s) = peak F(s slope / peak)
     at both loads: the initial slope dF0 times `slope`, the maximum and sliding forces times
     `peak` at slips times peak / slope, so the curve keeps its shape (the lateral scaling
-    factors of Pacejka's Magic Formula, LKY and LMUY, in TMeasy's terms) [-, -]."""
+    factors of Pacejka's Magic Formula, LKY and LMUY, in TMeasy's terms) [-, -]. The
+    aligning characteristic's slips (sy0, syE) are kept: the pneumatic trail then no longer
+    scales with the stretched force curve (the self-aligning torque is not fitted)."""
     if slope == 1.0 and peak == 1.0:
         return tire
     lat, stretch = tire.lateral, peak / slope

@@ -106,7 +106,8 @@ class ReplayWindows(Strict):
     """number of windows"""
     fitted_on: list[Annotated[int, Field(ge=0)]] = []
     """windows (0-based) the model's identified values were fitted on: shown, but the
-    criteria judge the others (the held-out windows)"""
+    criteria's means judge the others (the held-out windows); above_baseline judges every
+    window"""
 
     @model_validator(mode="after")
     def _known_windows(self):
@@ -206,8 +207,9 @@ class IdentifySpec(Strict):
     channels: list[str] = []
     """the compared channels the residuals take (empty: all)"""
     max_evaluations: Annotated[int, Field(ge=2)] = 40
-    """evaluations of the residuals at most (per split); each finite-difference Jacobian
-    between them costs one more simulation per parameter"""
+    """evaluations of the residuals at most (per split; one evaluation is one run per
+    training window); each finite-difference Jacobian between them costs one more
+    evaluation per parameter"""
     relative_tolerance: Annotated[Real, Field(gt=0.0, lt=1.0)] = 1e-5
     """Newton tolerance of the fit's runs (solver.relative_tolerance; identify.tight_newton
     says why tighter than a run's default) [-]"""
@@ -280,8 +282,22 @@ class CaseSpec(Strict):
         unknown = set(self.identify.channels if self.identify else []) - set(names)
         if unknown:
             raise ValueError(f"identify.channels: not compared: {sorted(unknown)}")
-        if any(c.criteria.above_baseline for c in self.compare) and self.baseline is None:
-            raise ValueError("criteria.above_baseline needs a [baseline] model")
+        if any(c.criteria.above_baseline for c in self.compare) and (
+                self.baseline is None or windows is None):
+            raise ValueError("criteria.above_baseline needs a [baseline] model and "
+                             "[replay.windows]")
+        if self.baseline is not None:
+            r = self.replay
+            missing = [k for k in ("steering", "speed", "lateral_velocity", "yaw_rate")
+                       if r is None or getattr(r, k) is None]
+            if missing or windows is None:
+                raise ValueError(f"[baseline] is driven by the replay's steering, speed, "
+                                 f"lateral_velocity and yaw_rate in [replay.windows]; missing: "
+                                 f"{', '.join(missing) or 'windows'}")
+        if self.identify is not None and windows is not None and any(
+                len(set(split)) >= windows.count for split in self.identify.splits):
+            raise ValueError("identify.splits: a split that trains on every window leaves "
+                             "none to score")
         return self
 
 

@@ -15,10 +15,10 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import least_squares
 
-from ..errors import InputError, SimulationError
+from ..errors import InputError
 from .case import Case
 from .measurement import read_measurement, si_factor
-from .runner import CaseResult, run_case, simulate
+from .runner import CaseResult, run_case, simulate, window_result
 
 
 def tight_newton(case: Case) -> str:
@@ -29,6 +29,9 @@ def tight_newton(case: Case) -> str:
     0.1 % of their value on revsted_replay, at twice the cost, and failed to converge at 4 ms
     steps)."""
     return f"solver.relative_tolerance={case.spec.identify.relative_tolerance!r}"
+
+FAR_OFF = 10.0
+"""the normalised residual of a sample the run could not compute (10 spreads of its channel)"""
 
 POORLY_IDENTIFIED = 0.5
 """a 95 % half-width above this fraction of the estimate flags a parameter"""
@@ -123,32 +126,21 @@ def window_residuals_for(case: Case, windows: list[int], progress=None
     def residuals(x: np.ndarray) -> np.ndarray:
         out = []
         for window, keep in zip(bounds, keeps, strict=True):
-            res = _window_run(case, data_file, [*_overrides(case, x), tight_newton(case)],
-                              window)
+            res = window_result(case, data_file, [*_overrides(case, x),
+                                                   tight_newton(case)], window)[0]
             for c, scale in zip(comps, scales, strict=True):
                 sim = np.interp(t_meas[keep], res.data["time"].values,
                                 res.data[c.channel].values)
                 out.append((sim - columns[c.measured.column][keep]) / scale)
-        res = np.concatenate(out)
+        # a run the solver gave up on counts with its partial result held to the window's
+        # end: a large residual that steers the fit away rather than ending it; a channel
+        # the run could not compute (the sideslip of a car at rest) counts as far off
+        res = np.nan_to_num(np.concatenate(out), nan=FAR_OFF, posinf=FAR_OFF, neginf=-FAR_OFF)
         if progress is not None:
             progress(f"training RMS {math.sqrt(float(np.mean(res ** 2))):.4f}")
         return res
 
     return residuals
-
-
-def _window_run(case: Case, data_file, overrides: list[str], window):
-    """A window's run; a run the solver gave up on (a car that spun, say) counts with its
-    partial result, its last values held to the window's end: a large residual that steers
-    the fit away rather than ending it."""
-    try:
-        return simulate(case, data_file, overrides, window)
-    except SimulationError as exc:
-        if exc.partial is None or exc.interrupted:
-            raise
-        data = exc.partial.data
-        exc.partial.data = data.assign_coords(time=data["time"].values + window[0])
-        return exc.partial
 
 
 def _fit(case: Case, residuals) -> tuple:

@@ -126,14 +126,16 @@ def measured_at(case: Case, data_file: Path, cmap: ColumnMap, time: float) -> fl
     return float(np.interp(time, t, columns[cmap.column]))
 
 
-def _start_state(case: Case, data_file: Path, data: dict, start: float) -> None:
+def _start_state(case: Case, data_file: Path, data: dict, start: float,
+                 window: bool) -> None:
     """The scenario starts from the measured speed, lateral velocity and yaw rate at the
-    data's time `start` [s] (those the case measures and the scenario does not set)."""
+    data's time `start` [s]: those the case measures, and, for one run, that the scenario
+    does not set (a window always starts from the measurement)."""
     r = case.spec.replay
     for key, cmap in (("initial_speed", r.speed), ("initial_lateral_velocity",
                                                    r.lateral_velocity),
                       ("initial_yaw_rate", r.yaw_rate)):
-        if cmap is not None and key not in data:
+        if cmap is not None and (window or key not in data):
             data[key] = measured_at(case, data_file, cmap, start)
 
 
@@ -173,7 +175,7 @@ def simulate(case: Case, data_file: Path | None, extra: list[str] | None = None,
     if window is not None:
         data.setdefault("solver", {})["end_time"] = window[1] - window[0]
     _start_state(case, data_file, data, start if window is not None else
-                 float(read_measurement(data_file, s.data, [])[0][0]))
+                 float(read_measurement(data_file, s.data, [])[0][0]), window is not None)
     if r.steering is not None:
         driver["steering"] = _table(r.steering, data_file, s.data, start)
     if r.speed is not None:
@@ -316,7 +318,7 @@ def replay_windows(case: Case, data_file: Path, extra: list[str] | None = None,
     for k, bounds in enumerate(r.windows.bounds()):
         if only is not None and k not in only:
             continue
-        result = simulate(case, data_file, extra, bounds)
+        result, stopped = window_result(case, data_file, extra, bounds)
         runs.append(result)
         keep = (t_meas >= bounds[0] - 1e-9) & (t_meas <= bounds[1] + 1e-9)
         base = None
@@ -329,7 +331,7 @@ def replay_windows(case: Case, data_file: Path, extra: list[str] | None = None,
         for c in s.compare:
             comp = compare_channel(c, result, t_meas, columns[c.measured.column], bounds,
                                    s.data.resample)
-            comp.window, comp.failures = k, []
+            comp.window, comp.failures = k, [f"{c.channel} [w{k}]: {stopped}"] if stopped else []
             if base is not None and c.channel in base:
                 comp.baseline = np.interp(comp.time, t_meas[keep], base[c.channel])
                 comp.baseline_metrics = compare_signals(comp.time, comp.measured, comp.baseline)
@@ -340,6 +342,21 @@ def replay_windows(case: Case, data_file: Path, extra: list[str] | None = None,
                         f"baseline's {comp.baseline_metrics['iso_overall']:.3f}")
             comps.append(comp)
     return comps, runs
+
+
+def window_result(case: Case, data_file: Path, extra: list[str] | None, window
+                   ) -> tuple[Result, str]:
+    """A window's run and '' , or, when the solver gave up (a car that spun, say), its
+    partial result (in the data's time; the comparison holds its last values to the window's
+    end) and why it stopped; a run that stopped before its first output raises."""
+    try:
+        return simulate(case, data_file, extra, window), ""
+    except SimulationError as exc:
+        if exc.partial is None or exc.interrupted or exc.partial.data.sizes["time"] < 2:
+            raise
+        data = exc.partial.data
+        exc.partial.data = data.assign_coords(time=data["time"].values + window[0])
+        return exc.partial, f"the run stopped at {window[0] + exc.time:.2f} s ({exc})"
 
 
 def _mean_metrics(metrics: list[dict[str, float]]) -> dict[str, float]:

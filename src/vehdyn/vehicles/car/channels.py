@@ -106,9 +106,12 @@ def car_channels(mbs, car: Car, rec: Recorder, mounts: list[MountChannel],
         ch["steering.wheel_torque"] = (rec.extras["steering.input"], "N*m",
                                        "driver's steering-wheel torque (torque input), left +")
     sp = car.steering.params
-    ch["steering.rack_force"] = (ch["steering.shaft_torque"][0] * (1.0 + sp.power_assist_gain)
-                                 / sp.pinion_radius, "N", "axial force of pinion and assist on "
-                                 "the rack, steering left +")
+    rack_force = ch["steering.shaft_torque"][0] * (1.0 + sp.power_assist_gain) / sp.pinion_radius
+    if steering_mode == "road_wheel_angle":  # the rack is held by its constraint, not the pinion
+        rack_force = np.full_like(rack_force, np.nan)
+    ch["steering.rack_force"] = (rack_force, "N", "axial force of pinion and assist on the "
+                                 "rack, steering left + (NaN when the rack is held: replayed "
+                                 "road-wheel angles)")
     return ch
 
 

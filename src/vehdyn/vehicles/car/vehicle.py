@@ -88,7 +88,8 @@ class CarVehicle:
         if static:
             self.tires.set_static(mbs)
             mbs.SetObjectParameter(self.car.steering.angle_constraint, "activeConnector", True)
-            mbs.SetObjectParameter(self.car.steering.angle_constraint, "offset", 0.0)
+            mbs.SetObjectParameter(self.car.steering.angle_constraint, "offset",
+                                   self._static_steering_wheel_angle())
         else:
             self.tires.set_dynamic(mbs)
             mbs.SetObjectParameter(self.car.steering.angle_constraint, "activeConnector",
@@ -98,6 +99,17 @@ class CarVehicle:
         # with a co-simulated EPS its own column replaces the car's (held for the static solve)
         mbs.SetObjectParameter(self.car.steering.shaft, "activeConnector",
                                static or self.steering_input != "rack_force")
+
+    def _static_steering_wheel_angle(self) -> float:
+        """The steering-wheel angle of the static solve [rad]: straight ahead, or, replaying
+        road-wheel angles, the one of the first angle (so that the rack does not jump to it
+        in the first step of a run that starts in a turn)."""
+        if self.rack_curve is None:
+            return 0.0
+        angles, travels = self.rack_curve
+        travel = float(np.interp(self.scenario.driver.steering(0.0), angles, travels))
+        s = self.car.steering
+        return travel / (s.direction * s.params.pinion_radius)
 
     def spring_extensions(self, mbs) -> dict[str, float]:
         """Spring length minus design length per corner in the current state [m]."""
