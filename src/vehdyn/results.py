@@ -24,6 +24,9 @@ class Result:
         complete: False when the run stopped early (partial result)
         notes: one line for each KPI group that could not be computed (its KPIs are NaN)
             and why, and other facts about the run a reader of the KPIs must know
+        scene: the pose of every body over time and the geometry to draw it
+            (vehdyn.animation.scene; its own group 'scene' in the netCDF file, not in the CSV),
+            or None
     """
 
     data: xr.Dataset
@@ -33,6 +36,7 @@ class Result:
     plotter: Callable[[Result, Path], None] | None = None
     complete: bool = True
     notes: list[str] = field(default_factory=list)
+    scene: xr.Dataset | None = None
 
     def __getitem__(self, channel: str) -> xr.DataArray:
         return self.data[channel]
@@ -44,7 +48,7 @@ class Result:
 
     def to_netcdf(self, path: str | Path) -> None:
         """Write the channels, KPIs (values and units) and stats as attributes to a netCDF
-        file."""
+        file, and the scene (body poses and drawing geometry) in its group 'scene'."""
         ds = self.data.copy()
         ds.attrs.update({f"kpi.{k}": float(v) for k, v in self.kpis.items()})
         ds.attrs.update({f"kpi_unit.{k}": u for k, u in self.kpi_units.items()
@@ -54,6 +58,10 @@ class Result:
         if self.notes:
             ds.attrs["notes"] = "\n".join(self.notes)
         ds.to_netcdf(path, engine="h5netcdf")
+        if self.scene is not None:
+            from .animation.scene import GROUP
+
+            self.scene.to_netcdf(path, mode="a", group=GROUP, engine="h5netcdf")
 
     def to_csv(self, path: str | Path) -> None:
         """Write a CSV: column 'time [s]' then one column per channel, its SI unit in the

@@ -216,7 +216,19 @@ class Simulation:
         kpis, units, notes = self.kind.kpis(ds, s, self.model)
         if complete and stop is not None:
             notes.append(stop.note(sim_time, s.solver.end_time))
-        return Result(ds, kpis, units, stats, self.kind.plot, complete, notes)
+        scene = self._scene(rec, ds, notes)
+        return Result(ds, kpis, units, stats, self.kind.plot, complete, notes, scene)
+
+    def _scene(self, rec: Recorder, ds: xr.Dataset, notes: list[str]) -> xr.Dataset | None:
+        """The run's scene (body poses and drawing geometry, vehdyn.animation.scene); None
+        with a note when it cannot be made (a picture must never cost the run)."""
+        from .animation.scene import build_scene
+
+        try:
+            return build_scene(self, rec.time, rec.q, ds.attrs)
+        except Exception as exc:  # noqa: BLE001 - e.g. a plug-in kind's unusual bodies
+            notes.append(f"no scene for animations: {type(exc).__name__}: {one_line(str(exc))}")
+            return None
 
 
 def dataset(channels: Channels, time_s: np.ndarray) -> xr.Dataset:

@@ -24,6 +24,7 @@ from ...tire.model import load_tires
 from ...vehicle_kind import BuildContext, Channels
 from .assembly import Car, build_car, rigid_car_wheel_loads
 from .channels import car_channels, eps_channels, mount_channels
+from .drawing import car_shapes
 from .info import car_info
 from .loads import SPIN, CarLoads
 from .params import CarParameters
@@ -120,6 +121,14 @@ class CarVehicle:
 
     def info(self, mbs, dae: DaeReport, static_wheel_loads) -> dict:
         return car_info(mbs, self, static_wheel_loads, dae)
+
+    def shapes(self) -> list:
+        """Body, cabin and wheels for animations (vehicles.car.drawing); a tyre model without
+        a tread width gets 0.7 of its radius [m]."""
+        radii = [self.tire_model.unloaded_radius(t) for t in self.tire_params]
+        widths = [getattr(t, "width", 0.7 * r) for t, r in zip(self.tire_params, radii,
+                                                                strict=True)]
+        return car_shapes(self.car, radii, widths)
 
     def rigid_car_wheel_loads(self) -> np.ndarray:
         """Static wheel loads of the car as one rigid body on its wheels [N] (for info)."""

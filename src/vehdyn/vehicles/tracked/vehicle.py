@@ -20,6 +20,7 @@ from ...vehicle_kind import BuildContext, Channels
 from .assembly import build_tracked_vehicle, station_names, wheel_positions_xy
 from .channels import tracked_channels
 from .contact import ImplicitDiscContact
+from .drawing import tracked_shapes
 from .info import tracked_info
 from .loads import TrackedLoads
 from .params import TrackedVehicleParameters
@@ -50,6 +51,10 @@ class TrackedVehicleRun:
         self.points = (list(params.points) if self.scenario.points is None
                        else list(self.scenario.points))
         self.loads: TrackedLoads | None = None
+
+    def shapes(self) -> list:
+        """Hull, turret, gun and road wheels for animations (vehicles.tracked.drawing)."""
+        return tracked_shapes(self.handles)
 
     def bind(self, mbs) -> None:
         self.loads = TrackedLoads(mbs, self.handles, self.handles.contact)
