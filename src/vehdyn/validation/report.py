@@ -152,9 +152,22 @@ def _estimates_html(fit) -> list[str]:
             "<p>Scores below: the held-out window with the estimates.</p>"]
 
 
+def _viewer_link(r: CaseResult, folder: Path) -> str:
+    """Write the 3-D viewer of a case's run beside the report (view_<case>.html) and return
+    a link to it; '' when the run has no scene."""
+    from ..animation.viewer import write_viewer
+
+    if r.result is None or r.result.scene is None or not r.result.scene.sizes.get("time"):
+        return ""
+    name = f"view_{r.name}.html"
+    write_viewer(r.result.scene, r.result.data, folder / name)
+    return (f"<p><a href='{html.escape(name)}'>3-D view of the run</a> (opens offline: "
+            "play, scrub, orbit, a channel plot)</p>")
+
+
 def write_html(results: list[CaseResult], folder: Path, identification=None) -> Path:
     """Write folder/index.html (figures embedded; with an identification, its estimates)
-    and return its path."""
+    and a 3-D viewer page of each case's run beside it (linked), and return its path."""
     folder.mkdir(parents=True, exist_ok=True)
     title = "vehdyn validation" if identification is None else \
         f"vehdyn identification: {html.escape(identification.case)}"
@@ -168,6 +181,7 @@ def write_html(results: list[CaseResult], folder: Path, identification=None) -> 
                      f"{_verdict(r.status)}</h2>{_reference_html(r)}")
         if r.message:
             parts.append(f"<p>{html.escape(r.message)}</p>")
+        parts.append(_viewer_link(r, folder))
         if r.checks:
             parts.append(_checks_html(r.checks))
         if r.comparisons:
