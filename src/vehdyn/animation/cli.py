@@ -54,7 +54,8 @@ def _size(text: str) -> tuple[int, int]:
 
 def animate_command(
         result: ResultArgument,
-        out: Annotated[Path, typer.Option(help="the animation (.gif or .mp4)")],
+        out: Annotated[Path, typer.Option(
+            help="the animation (.gif or .mp4), or a still at --start (.png)")],
         view: Annotated[str, typer.Option(help="side, top, rear, iso or chase")] = "iso",
         fps: Annotated[float, typer.Option(help="frames per second of playback")] = 20.0,
         channel: ChannelOption = None,
@@ -65,8 +66,8 @@ def animate_command(
         size: Annotated[str, typer.Option(help="picture WIDTHxHEIGHT [pixel]")] = "720x480",
         quiet: Annotated[bool, typer.Option("--quiet", help="no progress on stderr")] = False,
 ) -> None:
-    """Render a result as a GIF or MP4 without a screen: the bodies, the road's obstacles
-    and cones, the time and chosen channels overlaid."""
+    """Render a result as a GIF or MP4 (or a PNG still) without a screen: the bodies, the
+    road's obstacles and cones, the time and chosen channels overlaid."""
     from .frames import SceneFrames
     from .io import read_result_file
     from .render import VIEWS, animate
@@ -78,7 +79,7 @@ def animate_command(
         _positive(fps, "--fps")
         _positive(speed, "--speed")
         pixels = _size(size)
-        writable_output(out, (".gif", ".mp4"), "--out")
+        writable_output(out, (".gif", ".mp4", ".png"), "--out")
         data, scene = read_result_file(result)
         names = _channels(data, channel, result)
         frames = SceneFrames(scene)
@@ -95,7 +96,8 @@ def animate_command(
             raise fail(f"could not write {out} ({exc.strerror or exc})", EXIT_FAILED) from None
         finally:
             close()
-    typer.echo(f"animation: {out} ({count} frames, {view} view)")
+    what = "picture" if out.suffix == ".png" else "animation"
+    typer.echo(f"{what}: {out} ({count} frame{'s' if count > 1 else ''}, {view} view)")
 
 
 def view_command(

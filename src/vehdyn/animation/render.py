@@ -4,7 +4,8 @@ drawn back to front, time and chosen channels overlaid, with a plot of the chann
 cursor below. GIF through Pillow, MP4 through imageio-ffmpeg (its own ffmpeg binary).
 
 Views look at the main body (the chassis or hull) and follow it along the road; the road's
-height stays where it was at the start so that heave and pitch show against the ground.
+height stays where it was at the start so that heave and pitch show against the ground. The
+side and rear views are level: the road is its profile line, the ground below it filled.
 """
 
 from __future__ import annotations
@@ -83,7 +84,7 @@ def camera_for(view: str, frames: SceneFrames, position: np.ndarray, rotation: n
     target = np.array([main[0], main[1], ground_z])
     direction, up, half = {
         "side": ((0.0, -1.0, 0.0), (0.0, 0.0, 1.0), 1.25 * size),
-        "top": ((0.0, 0.0, 1.0), (0.0, 1.0, 0.0), 1.7 * size),
+        "top": ((0.0, 0.0, 1.0), (0.0, 1.0, 0.0), 3.5 * size),
         "rear": ((-1.0, 0.0, 0.0), (0.0, 0.0, 1.0), 0.9 * size),
         "iso": ((0.9, -1.0, 0.75), (0.0, 0.0, 1.0), 1.6 * size)}[view]
     d = np.asarray(direction) / np.linalg.norm(direction)
@@ -96,7 +97,7 @@ def _shade(colour: str, normal: np.ndarray) -> np.ndarray:
 
     n = np.linalg.norm(normal)
     light = abs(float(normal @ LIGHT)) / n if n > 0 else 1.0
-    return np.clip(np.asarray(to_rgb(colour)) * (0.5 + 0.55 * light), 0.0, 1.0)
+    return np.clip(np.asarray(to_rgb(colour)) * (0.8 + 0.3 * light), 0.0, 1.0)
 
 
 def _clip_near(face: np.ndarray, depth: np.ndarray) -> np.ndarray | None:
@@ -216,8 +217,9 @@ class Painter:
             if projected is None:
                 continue
             normal = np.cross(face[1] - face[0], face[2] - face[0])
-            rgba = (*_shade(colour, normal), opacity)
-            edge = (0.1, 0.1, 0.1, 0.35 * opacity)
+            shade = _shade(colour, normal)
+            rgba = (*shade, opacity)
+            edge = (*(0.7 * shade), 0.6 * opacity)  # a darker rim of the face's own colour
             items.append((projected[1], projected[0], rgba, edge, 0.3))
         for segment, kind in self.frames.segments(position, rotation):
             projected = self._project_face(camera, segment)
@@ -231,6 +233,10 @@ class Painter:
         """The ground, friction zones and grid lines around the main body."""
         x0, x1, y0, y1 = self.frames.road.extent
         items = []
+        if not camera.perspective and abs(camera.basis()[2][2]) < 1e-9:  # level: fill below
+            horizon = camera.project(np.array([camera.target * [1.0, 1.0, 0.0]]))[0][0, 1]
+            below = np.array([[-3.0, horizon], [3.0, horizon], [3.0, -3.0], [-3.0, -3.0]])
+            items.append((0.0, below, GROUND_COLOUR, "none", 0.0))
         ground = np.array([[x0, y0, 0.0], [x1, y0, 0.0], [x1, y1, 0.0], [x0, y1, 0.0]])
         for face, colour in [(ground, GROUND_COLOUR)] + [
                 (np.array([[a, c, 0.002], [b, c, 0.002], [b, d, 0.002], [a, d, 0.002]]),
@@ -286,18 +292,30 @@ def render_frames(painter: Painter, times: np.ndarray) -> Iterator[np.ndarray]:
         yield painter.pixels()
 
 
-def write_gif(path: Path, pictures: Iterator[np.ndarray], fps: float, colours: int = 64
-              ) -> int:
-    """Write an animated GIF (an adaptive palette of `colours` shared by all frames, taken
-    from the first); the number of frames."""
+def gif_palette(samples: list[np.ndarray], colours: int = 96):
+    """One adaptive palette (a Pillow image) of `colours` for all frames, from sample
+    pictures side by side and a swatch of the drawing's own colours (so that small things,
+    a cone or the cursor, keep theirs)."""
+    from matplotlib.colors import to_rgb
     from PIL import Image
 
-    images, palette = [], None
-    for picture in pictures:
-        image = Image.fromarray(picture)
-        if palette is None:
-            palette = image.quantize(colors=colours, method=Image.Quantize.MEDIANCUT)
-        images.append(image.quantize(palette=palette, dither=Image.Dither.NONE))
+    height = samples[0].shape[0]
+    own = [CONE_COLOUR, OBSTACLE_COLOUR, ZONE_COLOUR, "tab:red", "tab:blue",
+           *(c for c, _ in LINE_STYLE.values())]
+    shades = [np.asarray(to_rgb(c)) * k for c in own for k in (0.8, 0.95, 1.05)]
+    block = height // len(shades) + 1
+    swatch = np.repeat(np.clip(np.array(shades), 0, 1), block, axis=0)[:height]
+    swatch = np.repeat((255 * swatch[:, None, :]).astype(np.uint8), 120, axis=1)
+    montage = Image.fromarray(np.concatenate([*samples, swatch], axis=1))
+    return montage.quantize(colors=colours, method=Image.Quantize.MEDIANCUT)
+
+
+def write_gif(path: Path, pictures: Iterator[np.ndarray], fps: float, palette) -> int:
+    """Write an animated GIF with one palette (gif_palette); the number of frames."""
+    from PIL import Image
+
+    images = [Image.fromarray(p).quantize(palette=palette, dither=Image.Dither.NONE)
+              for p in pictures]
     if not images:
         raise ValueError("no frames to write")
     images[0].save(path, save_all=True, append_images=images[1:], loop=0, optimize=True,
@@ -331,11 +349,23 @@ def _chain(first: np.ndarray, rest: Iterator[np.ndarray]) -> Iterator[np.ndarray
     yield from rest
 
 
+def write_still(frames: SceneFrames, data: xr.Dataset, path: Path, view: str, t: float,
+                channels: list[str] | None = None, size=(720, 480)) -> int:
+    """Write one frame at time t [s] as a PNG (channels overlaid as in an animation); 1."""
+    from PIL import Image
+
+    painter = Painter(frames, view, chosen_channels(data, channels), *size)
+    painter.draw(t)
+    Image.fromarray(painter.pixels()).save(path, format="PNG")
+    return 1
+
+
 def animate(frames: SceneFrames, data: xr.Dataset, path: Path, view: str = "iso",
             fps: float = 20.0, channels: list[str] | None = None, speed: float = 1.0,
             start: float | None = None, end: float | None = None, size=(720, 480),
             progress: Callable[[float], None] | None = None) -> int:
-    """Write a GIF or MP4 (by suffix) of the scene; the number of frames.
+    """Write a GIF or MP4 (by suffix) of the scene, or a PNG still at `start`; the number of
+    frames.
 
     Args:
         frames: the scene; data: the result's channels; view: one of VIEWS
@@ -345,6 +375,9 @@ def animate(frames: SceneFrames, data: xr.Dataset, path: Path, view: str = "iso"
         size: picture width and height [pixel]; progress: callable(fraction) or None
     """
     t0, t1 = frames.duration
+    if path.suffix == ".png":
+        return write_still(frames, data, path, view, t0 if start is None else start,
+                           channels, size)
     times = frame_times(max(t0, start if start is not None else t0),
                         min(t1, end if end is not None else t1), fps, speed)
     painter = Painter(frames, view, chosen_channels(data, channels), *size)
@@ -353,7 +386,8 @@ def animate(frames: SceneFrames, data: xr.Dataset, path: Path, view: str = "iso"
         pictures = _reporting(pictures, len(times), progress)
     if path.suffix == ".mp4":
         return write_mp4(path, pictures, fps)
-    return write_gif(path, pictures, fps)
+    samples = list(render_frames(painter, times[np.linspace(0, len(times) - 1, 4).astype(int)]))
+    return write_gif(path, pictures, fps, gif_palette(samples))
 
 
 def _reporting(pictures: Iterator[np.ndarray], total: int,
