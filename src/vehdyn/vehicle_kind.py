@@ -15,6 +15,10 @@ its force elements once per step, records named signals and turns the records in
 
 Units: SI. Time t passed to `state` and `apply` is the end of the step being taken (Exudyn's
 pre-step time); the state (q, v) is the one at its start.
+
+Optional: a built vehicle's `shapes()` returns its drawing shapes (vehdyn.animation.shapes:
+boxes and cylinders in body frames) for animations and the viewer; without it every body is
+drawn as the skeleton of its joints.
 """
 
 from __future__ import annotations
