@@ -11,6 +11,10 @@ sum of contacts with the profile's features:
 At the boundary between a segment and its convex end vertex both give the same point and normal,
 so the force stays continuous as the wheel rolls over an edge: the edge pushes the wheel up and
 back, with the direction turning smoothly. At a concave corner (foot of a step) both faces push.
+At a shallow concave vertex (the segments turn by less than SHALLOW_CONCAVE, as along a sampled
+random road) the disc's one contact patch spans both segments: where the centre projects onto
+both, their forces are blended by how far the centre is past each one's end (weights summing
+to one), so the force neither doubles nor jumps when the centre passes the vertex's normals.
 
 Per feature the normal force is a radial spring-damper, never pulling:
 ``f_n = max(0, k * p + d * w(p) * dp/dt)`` with penetration p [m]; the damping grows in over
@@ -28,6 +32,10 @@ from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
+
+SHALLOW_CONCAVE = 0.5
+"""sine of the largest turning angle (30 deg) of a concave vertex whose two segments share one
+contact (blended); a sharper corner (the foot of a step or of a 37 deg flank) is two contacts"""
 
 
 class ContactResult(NamedTuple):
@@ -94,6 +102,8 @@ class DiscGroundContact:
         # outward normal (-tz, tx); vertex j joins segments j-1, j; convex if turning clockwise
         cross = self._tx[:, :-1] * self._tz[:, 1:] - self._tz[:, :-1] * self._tx[:, 1:]
         self._convex = cross < 0.0
+        dot = self._tx[:, :-1] * self._tx[:, 1:] + self._tz[:, :-1] * self._tz[:, 1:]
+        self._shallow = (cross > 0.0) & (cross < SHALLOW_CONCAVE) & (dot > 0.0)
         n = len(segments)
         p = parameters
         self._radius = np.broadcast_to(p.radius, (n,))[:, None]
@@ -118,6 +128,7 @@ class DiscGroundContact:
         inside = (along >= 0.0) & (along <= self._length) & (height > 0.0)
         pen_s = np.where(inside, self._radius - height, 0.0)
         rate_s = vx * tz - vz * tx
+        weight_s = self._blend(along)
 
         # convex vertices: centre beyond the end of segment j-1 and before the start of j
         ux, uz = rx[:, 1:], rz[:, 1:]
@@ -134,7 +145,8 @@ class DiscGroundContact:
         pen = np.concatenate([pen_s, pen_v], axis=1)
         rate = np.concatenate([np.broadcast_to(rate_s, pen_s.shape), rate_v], axis=1)
         ramp = np.clip(pen / self.parameters.damping_ramp, 0.0, 1.0)
-        fn = np.maximum(0.0, self._k * pen + self._c * ramp * rate)
+        weight = np.concatenate([weight_s, np.ones_like(pen_v)], axis=1)
+        fn = weight * np.maximum(0.0, self._k * pen + self._c * ramp * rate)
         fn[pen <= 0.0] = 0.0
         v_eps = self.parameters.velocity_regularisation
 
@@ -151,8 +163,8 @@ class DiscGroundContact:
         # features; inside the ramp df_n/dp has the damping's growth too (not below zero)
         on = fn > 0.0
         growth = np.maximum(self._k + self._c * rate / self.parameters.damping_ramp, 0.0)
-        k_eff = np.where(pen < self.parameters.damping_ramp, growth, self._k) * on
-        c_eff = self._c * ramp * on
+        k_eff = weight * np.where(pen < self.parameters.damping_ramp, growth, self._k) * on
+        c_eff = weight * self._c * ramp * on
         stiffness = np.zeros((n, 3, 3))
         damping = np.zeros((n, 3, 3))
         for out, weight in ((stiffness, k_eff), (damping, c_eff)):
@@ -162,3 +174,17 @@ class DiscGroundContact:
         damping[:, 1, 1] = self._mu_y * fn_total / v_eps
         return ContactResult(force, fn_total, pen.max(axis=1), stiffness, damping)
 
+    def _blend(self, along: np.ndarray) -> np.ndarray:
+        """Weight (n, s) [-] of each segment interior's force: at a shallow concave vertex
+        where the centre projects onto both segments, the share of each grows with how far
+        the centre still is from that segment's end (0 at the end, so the force is
+        continuous); 1 elsewhere."""
+        gap_before = self._length[:, :-1] - along[:, :-1]  # to the end of segment j-1
+        gap_after = along[:, 1:]  # past the start of segment j
+        both = self._shallow & (gap_before >= 0.0) & (gap_after >= 0.0)
+        total = gap_before + gap_after
+        share_after = np.where(total > 0.0, gap_after / np.where(total > 0.0, total, 1.0), 0.5)
+        weight = np.ones_like(along)
+        weight[:, 1:] *= np.where(both, share_after, 1.0)
+        weight[:, :-1] *= np.where(both, 1.0 - share_after, 1.0)
+        return weight

@@ -22,10 +22,11 @@ import numpy as np
 from .disc_contact import DiscGroundContact
 
 # -- GEOMETRY: one segment (n_wheels, n_segments, GEOMETRY_SIZE) --------------------------------
-G_AX, G_AZ, G_LENGTH, G_TX, G_TZ, G_CONVEX = range(6)
+G_AX, G_AZ, G_LENGTH, G_TX, G_TZ, G_CONVEX, G_SHALLOW = range(7)
 """segment start (x, z) [m], length [m], unit tangent (x, z) [-], 1.0 when the vertex joining
-this segment to the one before is convex (the first segment: 0.0)"""
-GEOMETRY_SIZE = 6
+this segment to the one before is convex (the first segment: 0.0), 1.0 when that vertex is a
+shallow concave one (blended, road.disc_contact)"""
+GEOMETRY_SIZE = 7
 
 # -- LAW: one wheel's contact parameters -------------------------------------------------------
 L_RADIUS, L_K, L_C, L_RR, L_MU_Y, L_RAMP = range(6)
@@ -54,6 +55,7 @@ def pack(contact: DiscGroundContact) -> tuple[np.ndarray, np.ndarray, float]:
     geometry[..., G_AX], geometry[..., G_AZ] = c._a[..., 0], c._a[..., 1]
     geometry[..., G_LENGTH], geometry[..., G_TX], geometry[..., G_TZ] = c._length, c._tx, c._tz
     geometry[:, 1:, G_CONVEX] = c._convex
+    geometry[:, 1:, G_SHALLOW] = c._shallow
     law = np.zeros((n, LAW_SIZE))
     law[:, L_RADIUS], law[:, L_K], law[:, L_C] = c._radius[:, 0], c._k[:, 0], c._c[:, 0]
     law[:, L_RR], law[:, L_MU_Y] = c._rr[:, 0], c._mu_y
@@ -62,15 +64,17 @@ def pack(contact: DiscGroundContact) -> tuple[np.ndarray, np.ndarray, float]:
 
 
 @jit
-def _feature(row, k, c, rr, v_eps, ramp, nx, nz, pen, rate, vx, vz):
-    """Add one feature's normal and rolling-resistance force and its tangents to `row`."""
+def _feature(row, weight, k, c, rr, v_eps, ramp, nx, nz, pen, rate, vx, vz):
+    """Add one feature's normal and rolling-resistance force (times its blending weight)
+    and its tangents to `row`."""
     w = min(max(pen / ramp, 0.0), 1.0)
     fn = k * pen + c * w * rate
     if pen <= 0.0 or fn <= 0.0:
         return
     # df_n/dp: the spring, and inside the ramp the damping's growth (not below zero)
-    stiffness = max(k + c * rate / ramp, 0.0) if pen < ramp else k
-    damping = c * w
+    stiffness = weight * (max(k + c * rate / ramp, 0.0) if pen < ramp else k)
+    damping = weight * c * w
+    fn = weight * fn
     fr = rr * fn * math.tanh((vx * nz - vz * nx) / v_eps)
     row[FORCE] += fn * nx - fr * nz
     row[FORCE + 2] += fn * nz + fr * nx
@@ -81,6 +85,33 @@ def _feature(row, k, c, rr, v_eps, ramp, nx, nz, pen, rate, vx, vz):
     row[D_XX] += damping * nx * nx
     row[D_XZ] += damping * nx * nz
     row[D_ZZ] += damping * nz * nz
+
+
+@jit
+def _along(g, cx, cz):
+    """Distance [m] of the centre's projection from the start of segment g."""
+    return (cx - g[G_AX]) * g[G_TX] + (cz - g[G_AZ]) * g[G_TZ]
+
+
+@jit
+def _blend(geometry, j, cx, cz, along):
+    """Weight [-] of segment j's interior force, the centre (cx, cz) [m] projecting `along`
+    [m] from its start (road.disc_contact.DiscGroundContact._blend)."""
+    weight = 1.0
+    n_seg = geometry.shape[0]
+    if j > 0 and geometry[j, G_SHALLOW] > 0.0:  # the vertex at this segment's start
+        before = geometry[j - 1]
+        gap_before = before[G_LENGTH] - _along(before, cx, cz)
+        if gap_before >= 0.0 and along >= 0.0:
+            total = gap_before + along
+            weight *= along / total if total > 0.0 else 0.5
+    if j + 1 < n_seg and geometry[j + 1, G_SHALLOW] > 0.0:  # the vertex at its end
+        gap_before = geometry[j, G_LENGTH] - along
+        gap_after = _along(geometry[j + 1], cx, cz)
+        if gap_before >= 0.0 and gap_after >= 0.0:
+            total = gap_before + gap_after
+            weight *= 1.0 - (gap_after / total if total > 0.0 else 0.5)
+    return weight
 
 
 @jit
@@ -100,8 +131,9 @@ def wheel(geometry, law, v_eps, cx, cz, vx, vy, vz, row):
         if along >= 0.0 and along <= g[G_LENGTH] and height > 0.0:
             pen = radius - height
         pen_max = max(pen_max, pen)
-        _feature(row, k, c, rr, v_eps, ramp, -g[G_TZ], g[G_TX], pen,
-                 vx * g[G_TZ] - vz * g[G_TX], vx, vz)
+        if pen > 0.0:
+            _feature(row, _blend(geometry, j, cx, cz, along), k, c, rr, v_eps, ramp, -g[G_TZ],
+                     g[G_TX], pen, vx * g[G_TZ] - vz * g[G_TX], vx, vz)
     for j in range(1, n_seg):  # convex vertices, the start of segment j
         g, before = geometry[j], geometry[j - 1]
         ux, uz = cx - g[G_AX], cz - g[G_AZ]
@@ -113,7 +145,8 @@ def wheel(geometry, law, v_eps, cx, cz, vx, vy, vz, row):
                 and dist > 0.0:
             pen = radius - dist
             nx, nz = ux / dist, uz / dist
-            _feature(row, k, c, rr, v_eps, ramp, nx, nz, pen, -(vx * nx + vz * nz), vx, vz)
+            _feature(row, 1.0, k, c, rr, v_eps, ramp, nx, nz, pen, -(vx * nx + vz * nz), vx,
+                     vz)
         pen_max = max(pen_max, pen)
     row[FORCE + 1] = -law[L_MU_Y] * row[NORMAL_FORCE] * math.tanh(vy / v_eps)
     row[PENETRATION] = pen_max
