@@ -15,10 +15,17 @@ laid across lateral bands, and friction zones.
     mu = 0.05
     x_min = "0 m"
     y_max = "0 m"
+    [[road.random]]                          # ISO 8608 class C under the left track
+    road_class = "C"
+    seed = 1
+    x_start = "6 m"
+    length = "60 m"
+    y_min = "0 m"
 
 Tyres see ``height``, ``normal`` and ``mu`` at any point (road.surface.Road); road-wheel discs of
 a tracked vehicle see the polyline under their lateral position (``profile_under``). Heights of
-obstacles that cover the same point add up. Global axes ISO 8855 (z up), SI units.
+obstacles that cover the same point add up. Random profiles (road.iso8608) are for tracked
+vehicles; each covers its own band, apart from obstacles. Global axes ISO 8855 (z up), SI units.
 """
 
 from __future__ import annotations
@@ -30,7 +37,7 @@ from pydantic import Field, model_validator
 
 from ..config import Strict
 from ..units import Length, Real
-from . import profile
+from . import iso8608, profile
 from .profile import GroundProfile
 
 COSINE_SEGMENTS = 64
@@ -132,13 +139,78 @@ class FrictionZone(Strict):
     """left edge [m]"""
 
 
+class RandomProfileSpec(Strict):
+    """A seeded random profile of an ISO 8608 road class over a lateral band (one per track:
+    give the left and right tracks their own seeds), faded in and out to level ground."""
+
+    road_class: Literal["A", "B", "C", "D", "E", "F", "G", "H"] = "C"
+    """ISO 8608 class; its geometric mean Gd(n0) at n0 = 0.1 cycles/m (C: 256e-6 m^3)"""
+    seed: Annotated[int, Field(ge=0)]
+    """seed of the random phases: the same seed, the same road"""
+    x_start: Length = 0.0
+    """where the rough road begins along global x [m]"""
+    length: Annotated[Length, Field(gt=0.0, le=2000.0)] = 100.0
+    """length of the rough road [m]; its longest wave (at most 90 m, the standard's band)"""
+    spacing: Annotated[Length, Field(gt=0.0)] = 0.1
+    """distance between the profile's points [m] (the contact's polyline segments)"""
+    fade_length: Annotated[Length, Field(ge=0.0)] = 3.0
+    """length over which the profile rises from and returns to level ground [m]"""
+    y_min: Length = -_FAR
+    """right edge of the band the profile covers [m]"""
+    y_max: Length = _FAR
+    """left edge of the band [m]"""
+
+    @model_validator(mode="after")
+    def _sensible(self):
+        if self.y_min >= self.y_max:
+            raise ValueError(f"y_min ({self.y_min:g} m) must be below y_max ({self.y_max:g} m)")
+        if self.length / self.spacing > 20000:
+            raise ValueError(f"{self.length / self.spacing:.0f} points: at most 20000 (a "
+                             "larger spacing or a shorter length)")
+        if 2.0 * self.fade_length > self.length:
+            raise ValueError(f"fade_length ({self.fade_length:g} m) is more than half of "
+                             f"length ({self.length:g} m)")
+        return self
+
+    def covers(self, y: float) -> bool:
+        """Whether the lateral position y [m] lies in the profile's band."""
+        return self.y_min <= y <= self.y_max
+
+    def meets(self, y_min: float, y_max: float) -> bool:
+        """Whether the band [y_min, y_max] [m] meets the profile's band."""
+        return self.y_min <= y_max and y_min <= self.y_max
+
+    def polyline(self) -> GroundProfile:
+        """The profile's x-z points [m], every `spacing` from x_start over `length`."""
+        s = np.linspace(0.0, self.length, int(round(self.length / self.spacing)) + 1)
+        z = iso8608.random_profile(s, self.length, self.seed, self.road_class)
+        return GroundProfile(np.column_stack([self.x_start + s,
+                                              iso8608.faded(s, z, self.fade_length)]))
+
+
 class RoadSpec(Strict):
-    """The road under the vehicle: base friction, obstacles and friction zones."""
+    """The road under the vehicle: base friction, obstacles, friction zones and random
+    profiles."""
 
     mu: Annotated[Real, Field(gt=0.0)] = 1.0
     """friction coefficient of the road outside the zones [-]"""
     obstacles: list[ObstacleSpec] = []
     friction: list[FrictionZone] = []
+    random: list[RandomProfileSpec] = []
+    """ISO 8608 random profiles, each over its own lateral band (tracked vehicles)"""
+
+    @model_validator(mode="after")
+    def _random_bands_apart(self):
+        # one polyline per lateral position: a random profile shares its band with nothing
+        for i, r in enumerate(self.random):
+            for j, other in enumerate(self.random[i + 1:], start=i + 1):
+                if r.meets(other.y_min, other.y_max):
+                    raise ValueError(f"random profiles {i} and {j} cover the same lateral band")
+            for j, o in enumerate(self.obstacles):
+                if r.meets(o.y_min, o.y_max):
+                    raise ValueError(f"random profile {i} and obstacle {j} cover the same "
+                                     "lateral band")
+        return self
 
     @model_validator(mode="after")
     def _no_overlap(self):
@@ -164,6 +236,7 @@ class LaidOutRoad:
     def __init__(self, spec: RoadSpec):
         self.spec = spec
         self.mu0 = spec.mu  # friction of the tyre measurement's reference (TMeasy scaling)
+        self.random_profiles = [(r, r.polyline()) for r in spec.random]
 
     def height(self, x, y) -> np.ndarray:
         """Road height z [m] at (x, y) [m]."""
@@ -195,6 +268,12 @@ class LaidOutRoad:
             dz, ds = obstacle.height_and_slope(x)
             z = z + np.where(inside, dz, 0.0)
             slope = slope + np.where(inside, ds, 0.0)
+        for spec, line in self.random_profiles:
+            inside = (y >= spec.y_min) & (y <= spec.y_max)
+            px, pz = line.points[:, 0], line.points[:, 1]
+            i = np.clip(np.searchsorted(px, x, side="right") - 1, 0, len(px) - 2)
+            z = z + np.where(inside, np.interp(x, px, pz), 0.0)
+            slope = slope + np.where(inside, (pz[i + 1] - pz[i]) / (px[i + 1] - px[i]), 0.0)
         return z, slope
 
     def tables(self) -> tuple[np.ndarray, np.ndarray, float]:
@@ -211,6 +290,9 @@ class LaidOutRoad:
 
     def profile_under(self, y: float) -> GroundProfile:
         """The ground polyline along x at lateral position y [m] (for disc contact)."""
+        rough = next((line for spec, line in self.random_profiles if spec.covers(y)), None)
+        if rough is not None:  # validated: no obstacle shares its band
+            return GroundProfile(rough.points[1:-1])
         mine = sorted((o for o in self.spec.obstacles if o.covers(y)), key=lambda o: o.x)
         if not mine:
             return profile.flat(0.0)

@@ -20,6 +20,9 @@ class CarKind:
     def check(self, scenario, params: CarParameters) -> None:
         if scenario.points:
             raise InputError("a car model has no [points] table to record", key="points")
+        if scenario.road.random:
+            raise InputError("random road profiles are for tracked vehicles (their disc "
+                             "contact); the car's tyres see obstacles", key="road.random")
 
     def build(self, context: BuildContext, params: CarParameters) -> CarVehicle:
         return CarVehicle(context, params)
