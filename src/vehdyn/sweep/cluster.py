@@ -1,0 +1,74 @@
+"""The Dask client of a study: a LocalCluster on this machine, or an existing cluster.
+
+Locally: worker processes with one thread each (Exudyn and numba hold the GIL for long
+stretches; a process per core scales), one worker per core, no dashboard. The scheduler lets
+a case kill ALLOWED_FAILURES workers (a process that dies: a crash in compiled code, the
+out-of-memory killer) before it gives the case up; exceptions inside a case never reach Dask
+(vehdyn.sweep.worker records them), RETRIES covers the rest.
+
+A remote scheduler reads its own `distributed.scheduler.allowed-failures` at its start (see
+the README: `DASK_DISTRIBUTED__SCHEDULER__ALLOWED_FAILURES=5 dask scheduler`).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import os
+from collections.abc import Iterator
+
+from ..config import COMMAND_LINE
+from ..errors import InputError
+
+ALLOWED_FAILURES = 5
+"""workers a case may kill before the scheduler gives it up (Dask's default is 3)"""
+RETRIES = 2
+"""reruns of a task that raised (client.map(..., retries=...))"""
+
+
+def default_workers() -> int:
+    """One worker per core this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+@contextlib.contextmanager
+def dask_client(scheduler: str | None = None, workers: int | None = None) -> Iterator:
+    """A dask.distributed Client: connected to `scheduler` ('tcp://host:8786') when given,
+    else to a new LocalCluster of `workers` processes (default: one per core), closed at the
+    end of the block."""
+    import dask
+    from distributed import Client, LocalCluster
+
+    if workers is not None and workers < 1:
+        raise InputError(f"expected at least 1 worker, got {workers}", source=COMMAND_LINE,
+                         key="--workers")
+    _quiet_dask_logs()
+    if scheduler is not None:
+        if workers is not None:
+            raise InputError("--workers is for a local cluster; a remote cluster has its "
+                             "own workers", source=COMMAND_LINE, key="--workers")
+        try:
+            client = Client(scheduler, timeout="20s")
+        except (OSError, TimeoutError, ValueError) as exc:
+            raise InputError(f"cannot reach the Dask scheduler {scheduler} ({exc})",
+                             source=COMMAND_LINE, key="--scheduler") from None
+        with client:
+            yield client
+        return
+    with dask.config.set({"distributed.scheduler.allowed-failures": ALLOWED_FAILURES}):
+        cluster = LocalCluster(n_workers=workers or default_workers(), threads_per_worker=1,
+                               processes=True, dashboard_address=None,
+                               silence_logs=logging.ERROR)
+        with cluster, Client(cluster) as client:
+            yield client
+
+
+def _quiet_dask_logs() -> None:
+    """Dask's informational logs (a worker restarted, a connection closed) stay off the
+    terminal: the study reports what matters in its table and its summary."""
+    for name in ("distributed", "distributed.nanny", "distributed.worker",
+                 "distributed.scheduler", "distributed.core", "distributed.client"):
+        logging.getLogger(name).setLevel(logging.CRITICAL)
