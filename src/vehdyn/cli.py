@@ -354,6 +354,56 @@ def identify_case(
         raise typer.Exit(EXIT_FAILED)
 
 
+SchedulerOption = Annotated[str | None, typer.Option(
+    "--scheduler", help="address of a running Dask scheduler (tcp://host:8786); default: a "
+    "local cluster")]
+WorkersOption = Annotated[int | None, typer.Option(
+    "--workers", help="worker processes of the local cluster (default: one per core)")]
+
+
+@app.command("sweep")
+def sweep_command(
+        scenario: Annotated[str, typer.Argument(help="built-in scenario name or TOML path")],
+        param: Annotated[list[str], typer.Option(
+            "--param", help="key.path=start:stop:n or key.path=v1,v2,... (repeat for more)")],
+        out: Annotated[Path, typer.Option(help="the table (.parquet); resumed when it exists")],
+        design: Annotated[str, typer.Option(
+            help="full, 'lhs N' or 'sobol N' (N cases sampled in the ranges)")] = "full",
+        seed: Annotated[int, typer.Option(help="seed of the lhs and sobol designs")] = 0,
+        kpi: Annotated[list[str] | None, typer.Option(
+            "--kpi", help="a KPI column (repeat; default: all)")] = None,
+        results: Annotated[Path | None, typer.Option(
+            help="folder for each case's netCDF result")] = None,
+        scheduler: SchedulerOption = None, workers: WorkersOption = None,
+        set_: SetOption = None, quiet: QuietOption = False, as_json: JsonOption = False,
+        ) -> None:
+    """Run a parameter study on Dask: every case in its own worker process, one row per case
+    (parameters, KPIs, status, error, wall time) in a Parquet table."""
+    from .sweep.design import design_option
+    from .sweep.runner import sweep
+
+    with user_errors(), stdout_kept_for(as_json):
+        writable_output(out, (".parquet",), "--out")
+        writable_folder(results, "--results")
+        kind, samples = design_option(design)
+        step = StepReporter("sweep", None, quiet)
+        try:
+            outcome = sweep(scenario, param, kind, samples, seed, set_ or [], kpi, out,
+                            results, scheduler=scheduler, workers=workers, progress=step)
+        finally:
+            step.close()
+    summary = {"scenario": scenario, "cases": len(outcome.table), "ran": outcome.ran,
+               "skipped": outcome.skipped, "failed": outcome.failed, "table": str(out)}
+    if as_json:
+        typer.echo(json_text(summary))
+        return
+    typer.echo(f"{summary['cases']} cases: {outcome.ran} run, {outcome.skipped} already in the "
+               f"table, {outcome.failed} not ok; table: {out}")
+    failed = outcome.table[outcome.table["status"] != "ok"]
+    for row in failed.head(5).itertuples():
+        typer.echo(f"  {row.case_id} {row.status}: {row.error}", err=True)
+
+
 @app.command("fmu")
 def export_fmu(scenario: Annotated[str, typer.Argument(help="built-in scenario name or TOML path")],
                out: Annotated[Path, typer.Option(help="the FMU file (.fmu)")],

@@ -24,7 +24,7 @@ from typing import Any
 import pandas as pd
 
 from ..config import COMMAND_LINE
-from ..errors import InputError, one_line
+from ..errors import InputError, did_you_mean, one_line
 from .design import Parameter, cases, parse_parameter
 from .table import TRAILING, previous_rows, rows_frame, write_table
 from .worker import ERROR, INVALID, CaseRecord, CaseSpec, run_case
@@ -137,25 +137,34 @@ def sweep(scenario: str, parameters: list[str | Parameter], design: str = "full"
     collector = _Collector(study, keys, kpis, old, out_path, progress)
     collector.order = [case_id(study, v) for v in design_cases]
     specs = [case_spec(study, v, results is not None) for v in todo]
-    runnable = [s for s in specs if not s.invalid]
-    for s in specs:
-        if s.invalid:
-            collector.add(runner(s))
-    if runnable:
-        folder = Path(results) if results is not None else None
-        if folder is not None:
-            folder.mkdir(parents=True, exist_ok=True)
-        if client is not None:
-            _run_on(client, runnable, runner, collector, folder)
-        else:
-            from .cluster import dask_client
-
-            with dask_client(scheduler, workers) as own:
-                _run_on(own, runnable, runner, collector, folder)
-    collector.write()
+    try:
+        _run_all(specs, runner, collector, results, client, scheduler, workers)
+    finally:  # also on Ctrl-C or a lost scheduler: the finished cases are kept
+        collector.write()
     new = collector.new
     return SweepOutcome(collector.frame(), out_path, len(new), len(design_cases) - len(todo),
                         sum(r["status"] != "ok" for r in new))
+
+
+def _run_all(specs: list[CaseSpec], runner, collector: _Collector, results, client,
+             scheduler: str | None, workers: int | None) -> None:
+    """Record the invalid cases, run the others on the client (or on one made for them)."""
+    runnable = [s for s in specs if not s.invalid]
+    for s in specs:
+        if s.invalid:
+            collector.add(run_case(s))
+    if not runnable:
+        return
+    folder = Path(results) if results is not None else None
+    if folder is not None:
+        folder.mkdir(parents=True, exist_ok=True)
+    if client is not None:
+        _run_on(client, runnable, runner, collector, folder)
+        return
+    from .cluster import dask_client
+
+    with dask_client(scheduler, workers) as own:
+        _run_on(own, runnable, runner, collector, folder)
 
 
 def _run_on(client, specs: list[CaseSpec], runner, collector: _Collector,
@@ -233,9 +242,10 @@ class _Collector:
         unknown = [k for k in self.selected or [] if k not in record.kpis]
         if unknown:
             self.write()
-            raise InputError(f"no KPI {unknown[0]!r} in the results of {self.study.name} "
-                             f"(it has {', '.join(record.kpis)})", source=COMMAND_LINE,
-                             key="--kpi")
+            hint = did_you_mean(unknown[0], list(record.kpis)) or \
+                f" (it has {', '.join(record.kpis)})"
+            raise InputError(f"no KPI {unknown[0]!r} in the results of {self.study.name}{hint}",
+                             source=COMMAND_LINE, key="--kpi")
 
     def frame(self) -> pd.DataFrame:
         rerun = {r["case_id"] for r in self.new}
