@@ -61,6 +61,9 @@ def dask_client(scheduler: str | None = None, workers: int | None = None) -> Ite
     with dask.config.set({"distributed.scheduler.allowed-failures": ALLOWED_FAILURES}):
         cluster = LocalCluster(n_workers=workers or default_workers(), threads_per_worker=1,
                                processes=True, dashboard_address=None,
+                               # no dashboard; the scheduler's small HTTP server (health)
+                               # on a free local port rather than 8787, maybe taken
+                               scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
                                silence_logs=logging.ERROR)
         with cluster, Client(cluster) as client:
             yield client

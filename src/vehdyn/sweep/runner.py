@@ -77,6 +77,8 @@ def open_study(scenario: str, overrides: list[str] | None = None) -> Study:
 
 def override_text(key: str, value: Any) -> str:
     """'key=value' that --set reads back as the same value (floats exactly, by repr)."""
+    if hasattr(value, "item"):  # a numpy scalar (from a table): the Python number
+        value = value.item()
     if isinstance(value, str):
         return f"{key}={value}"
     if isinstance(value, bool):
