@@ -404,6 +404,56 @@ def sweep_command(
         typer.echo(f"  {row.case_id} {row.status}: {row.error}", err=True)
 
 
+@app.command("optimize")
+def optimize_command(
+        scenarios: Annotated[list[str], typer.Argument(
+            help="scenarios (names or TOML paths) every design runs in")],
+        param: Annotated[list[str], typer.Option(
+            "--param", help="key.path=low:high, the bounds of a parameter (repeat)")],
+        objective: Annotated[list[str], typer.Option(
+            "--objective", help="a KPI to minimise, normalised by the baseline's (repeat)")],
+        out: Annotated[Path, typer.Option(help="the table of every evaluation (.parquet)")],
+        weight: Annotated[list[float] | None, typer.Option(
+            "--weight", help="weight of each objective in the cost (default equal)")] = None,
+        generations: Annotated[int, typer.Option(help="generations after the first")] = 10,
+        population: Annotated[int, typer.Option(
+            help="population size per parameter (scipy's popsize)")] = 5,
+        seed: Annotated[int, typer.Option(help="seed of differential evolution")] = 0,
+        pareto: Annotated[Path | None, typer.Option(
+            help="figure of the first two objectives with the Pareto front (.png)")] = None,
+        scheduler: SchedulerOption = None, workers: WorkersOption = None,
+        set_: SetOption = None, quiet: QuietOption = False, as_json: JsonOption = False,
+        ) -> None:
+    """Minimise KPIs over scenarios by differential evolution, each generation run in
+    parallel on Dask; print the best design and the Pareto front of the objectives."""
+    from .sweep.optimize import objective_column, optimize
+
+    with user_errors(), stdout_kept_for(as_json):
+        writable_output(out, (".parquet",), "--out")
+        writable_output(pareto, (".png",), "--pareto")
+        step = StepReporter("optimize", None, quiet)
+        try:
+            outcome = optimize(scenarios, param, objective, weight, set_ or [], generations,
+                               population, seed, out, pareto, scheduler=scheduler,
+                               workers=workers, progress=step)
+        finally:
+            step.close()
+    objectives = {k: float(outcome.table.loc[outcome.table["cost"].idxmin(),
+                                             objective_column(k)]) for k in objective}
+    if as_json:
+        typer.echo(json_text({"best": outcome.best, "cost": outcome.cost,
+                              "objectives": objectives, "evaluations": len(outcome.table),
+                              "pareto_front": len(outcome.front), "table": str(out)}))
+        return
+    typer.echo(f"{len(outcome.table)} designs evaluated, cost {outcome.cost:.4f} (baseline 1)")
+    for key, value in outcome.best.items():
+        typer.echo(f"  {key} = {value:.6g}")
+    for key, value in objectives.items():
+        typer.echo(f"  {key} / baseline = {value:.4f}")
+    typer.echo(f"Pareto front: {len(outcome.front)} designs; table: {out}"
+               + (f"; figure: {pareto}" if pareto else ""))
+
+
 @app.command("fmu")
 def export_fmu(scenario: Annotated[str, typer.Argument(help="built-in scenario name or TOML path")],
                out: Annotated[Path, typer.Option(help="the FMU file (.fmu)")],
