@@ -268,6 +268,13 @@ def dae(model_or_scenario: Annotated[str, typer.Argument(help="model or scenario
     typer.echo(f"max |h'| at equilibrium   {s['max_abs_acceleration']:.3e}")
 
 
+SchedulerOption = Annotated[str | None, typer.Option(
+    "--scheduler", help="address of a running Dask scheduler (tcp://host:8786); default: a "
+    "local cluster")]
+WorkersOption = Annotated[int | None, typer.Option(
+    "--workers", help="worker processes of the local cluster (default: one per core)")]
+
+
 ReportOption = Annotated[Path | None, typer.Option("--report", help="folder for the HTML report")]
 
 
@@ -316,10 +323,13 @@ def _write_report(folder: Path | None, results, fit=None) -> None:
 @app.command("identify")
 def identify_case(
         case: Annotated[str, typer.Argument(help="case name or folder with an \\[identify] table")],
-        report: ReportOption = None, quiet: QuietOption = False) -> None:
+        report: ReportOption = None, quiet: QuietOption = False,
+        scheduler: SchedulerOption = None, workers: WorkersOption = None) -> None:
     """Fit the case's parameters (least squares) on its training window; print estimates
     with 95 % confidence intervals and the scores on the held-out window; exit 1 when the
-    held-out scores miss the case's criteria."""
+    held-out scores miss the case's criteria. The finite differences of each Jacobian run in
+    parallel on Dask (a local cluster, or --scheduler)."""
+    from .sweep.cluster import dask_client
     from .validation.case import load_case
     from .validation.identify import identify
     from .validation.report import table_lines
@@ -332,9 +342,13 @@ def identify_case(
         if loaded.data_path() is None:
             typer.echo(f"skipped: {loaded.data_missing_message()}", err=True)
             raise typer.Exit(0)
-        step = StepReporter("identify", loaded.spec.identify.max_evaluations, quiet)
+        spec = loaded.spec.identify
+        # at most max_evaluations residual evaluations, each with a Jacobian's simulations
+        step = StepReporter("identify", spec.max_evaluations * (1 + len(spec.parameters)),
+                            quiet)
         try:
-            fit = identify(loaded, progress=step)
+            with dask_client(scheduler, workers) as client:
+                fit = identify(loaded, progress=step, client=client)
         except (ValueError, KeyError) as exc:  # e.g. a unit or channel the data lacks
             raise fail(f"{loaded.name}: {exc}", EXIT_FAILED) from None
         finally:
@@ -352,13 +366,6 @@ def identify_case(
     _write_report(report, [fit.test], fit)
     if fit.test.status in ("fail", "error"):
         raise typer.Exit(EXIT_FAILED)
-
-
-SchedulerOption = Annotated[str | None, typer.Option(
-    "--scheduler", help="address of a running Dask scheduler (tcp://host:8786); default: a "
-    "local cluster")]
-WorkersOption = Annotated[int | None, typer.Option(
-    "--workers", help="worker processes of the local cluster (default: one per core)")]
 
 
 @app.command("sweep")

@@ -153,7 +153,7 @@ def test_identify_exits_1_when_the_held_out_scores_fail(monkeypatch, tmp_path):
     from vehdyn.validation.identify import Identification
     from vehdyn.validation.runner import CaseResult
 
-    def failing_fit(case, progress=None):
+    def failing_fit(case, progress=None, client=None):
         progress("training RMS 0.5")
         return Identification(case.name, [], 0.5, CaseResult(case.name, "fail", "too low"), 1)
 

@@ -8,6 +8,7 @@ narrow, and they mean little for an estimate that sits on a bound."""
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -62,7 +63,8 @@ def _overrides(case: Case, x: np.ndarray) -> list[str]:
 
 def residuals_for(case: Case, window, progress=None) -> Callable[[np.ndarray], np.ndarray]:
     """Function of the parameter vector [SI] returning the normalised residuals on window;
-    progress(message) is called after each simulation (or None)."""
+    progress(message) is called after each simulation (or None). Without progress it can be
+    sent to a Dask worker (it holds the case and the measured window)."""
     data_file = case.data_path()
     comps = case.spec.compare
     t_meas, columns = read_measurement(data_file, case.spec.data, [c.measured for c in comps])
@@ -87,11 +89,14 @@ def residuals_for(case: Case, window, progress=None) -> Callable[[np.ndarray], n
     return residuals
 
 
-def identify(case: Case, progress=None) -> Identification:
+def identify(case: Case, progress=None, client=None) -> Identification:
     """Fit the case's parameters on its training window, score them on the test window.
 
     Args:
         progress: callable(message) after each simulation, or None
+        client: a dask.distributed Client that runs the finite differences of each Jacobian
+            in parallel (one simulation per parameter), or None to run them here; the fit
+            is the same either way
     Raises:
         InputError: the case has no [identify] table or no [data]
     """
@@ -105,18 +110,91 @@ def identify(case: Case, progress=None) -> Identification:
     lo = np.array([p.lower for p in spec.parameters]) * factors
     hi = np.array([p.upper for p in spec.parameters]) * factors
     scale = np.abs(x0) + (x0 == 0.0)
-    residuals = residuals_for(case, spec.train, progress)
+    scaled = functools.partial(_scaled_residuals, residuals_for(case, spec.train), scale)
+    problem = _FiniteDifferences(scaled, lo / scale, hi / scale, client, progress)
     # solve in x / scale so that parameters of any unit take comparable steps; a 1 %
     # difference step stays clear of the simulation's round-off, tight tolerances because
     # each evaluation is a whole simulation and stopping early costs more than one more step
-    fit = least_squares(lambda z: residuals(z * scale), x0 / scale, bounds=(lo / scale,
-                        hi / scale), diff_step=1e-2, x_scale="jac", ftol=1e-12, xtol=1e-10,
-                        max_nfev=spec.max_evaluations)
+    fit = least_squares(problem.residuals, x0 / scale, jac=problem.jacobian,
+                        bounds=(lo / scale, hi / scale), x_scale="jac", ftol=1e-12,
+                        xtol=1e-10, max_nfev=spec.max_evaluations)
     x = fit.x * scale
     estimates, warnings = _confidence(case, fit, scale, x0, x)
     test = run_case(case, [*_overrides(case, x), TIGHT_NEWTON], window=spec.test)
     return Identification(case.name, estimates, math.sqrt(np.mean(fit.fun**2)), test,
-                          int(fit.nfev), warnings)
+                          problem.simulations, warnings)
+
+
+DIFFERENCE_STEP = 1e-2
+"""relative forward-difference step of the Jacobian [-] (of the scaled parameters)"""
+
+
+def _scaled_residuals(residuals, scale: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """The residuals at the scaled parameters z [-] (x = z * scale [SI])."""
+    return residuals(z * scale)
+
+
+class _FiniteDifferences:
+    """The residuals and their forward-difference Jacobian, the Jacobian's simulations (one
+    per parameter) mapped over a Dask client at once when there is one. The steps are those of
+    scipy's '2-point' scheme with diff_step: h = step * sign(z) * max(1, |z|), turned inward
+    at a bound.
+
+    Args:
+        scaled: residuals of the scaled parameters; lower, upper: their bounds [-]
+        client: dask.distributed Client or None; progress: callable(message) or None
+    """
+
+    def __init__(self, scaled, lower, upper, client=None, progress=None):
+        self.scaled, self.lower, self.upper = scaled, lower, upper
+        self.client, self.progress = client, progress
+        self.simulations = 0
+        self._last: tuple[bytes, np.ndarray] | None = None
+
+    def residuals(self, z: np.ndarray) -> np.ndarray:
+        if self._last is not None and self._last[0] == z.tobytes():
+            return self._last[1]
+        res = self.scaled(z)
+        self._done(res)
+        self._last = (z.tobytes(), res)
+        return res
+
+    def jacobian(self, z: np.ndarray) -> np.ndarray:
+        f0 = self.residuals(z)
+        sign = np.where(z >= 0.0, 1.0, -1.0)
+        h = DIFFERENCE_STEP * sign * np.maximum(1.0, np.abs(z))
+        beyond = (z + h < self.lower) | (z + h > self.upper)
+        room = np.abs(h) <= np.maximum(self.lower - z, self.upper - z)
+        h[beyond & room] *= -1.0
+        points = []
+        for i in range(z.size):
+            p = z.copy()
+            p[i] = z[i] + h[i]
+            points.append(p)
+        columns = self._evaluate(points)
+        jac = np.empty((f0.size, z.size))
+        for i, (p, f) in enumerate(zip(points, columns, strict=True)):
+            jac[:, i] = (f - f0) / (p[i] - z[i])
+        return jac
+
+    def _evaluate(self, points: list[np.ndarray]) -> list[np.ndarray]:
+        if self.client is None:
+            out = []
+            for p in points:
+                out.append(self.scaled(p))
+                self._done(out[-1])
+            return out
+        from distributed import as_completed
+
+        futures = self.client.map(self.scaled, points, pure=False, retries=2)
+        for future in as_completed(futures):
+            self._done(future.result())
+        return [f.result() for f in futures]
+
+    def _done(self, res: np.ndarray) -> None:
+        self.simulations += 1
+        if self.progress is not None:
+            self.progress(f"training RMS {math.sqrt(float(np.mean(res ** 2))):.4f}")
 
 
 def _confidence(case: Case, fit, scale, x0, x) -> tuple[list[Estimate], list[str]]:
