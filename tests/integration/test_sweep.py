@@ -15,7 +15,7 @@ import pytest
 
 import vehdyn
 from vehdyn.sweep import read_table, read_units, sweep
-from vehdyn.sweep.cluster import dask_client
+from vehdyn.sweep.cluster import ALLOWED_FAILURES, dask_client
 from vehdyn.sweep.design import parse_parameter
 
 from . import sweep_runners
@@ -43,6 +43,9 @@ def _serial_kpis(values: dict) -> pd.Series:
 
 @pytest.mark.slow
 def test_eight_tank_cases_on_two_workers_equal_the_serial_runs_exactly(client, tmp_path):
+    # a case may kill this many workers before the scheduler gives it up
+    assert client.run_on_scheduler(lambda dask_scheduler: dask_scheduler.allowed_failures) \
+        == ALLOWED_FAILURES
     out = tmp_path / "t.parquet"
     outcome = sweep("pt91_obstacle_right", [STIFFNESS, DAMPING], overrides=SHORT, kpis=KPIS,
                     out=out, client=client)
