@@ -12,6 +12,7 @@ import cloudpickle
 import numpy as np
 import pandas as pd
 import pytest
+import xarray as xr
 
 import vehdyn
 from vehdyn.sweep import read_table, read_units, sweep
@@ -48,7 +49,7 @@ def test_eight_tank_cases_on_two_workers_equal_the_serial_runs_exactly(client, t
         == ALLOWED_FAILURES
     out = tmp_path / "t.parquet"
     outcome = sweep("pt91_obstacle_right", [STIFFNESS, DAMPING], overrides=SHORT, kpis=KPIS,
-                    out=out, client=client)
+                    out=out, results=tmp_path / "cases", client=client)
     table = outcome.table
     assert len(table) == 8 and outcome.ran == 8 and outcome.failed == 0
     assert set(table["status"]) == {"ok"}
@@ -65,6 +66,10 @@ def test_eight_tank_cases_on_two_workers_equal_the_serial_runs_exactly(client, t
     units = read_units(out)
     assert units["model.torsion_bar.stiffness"] == "N*m/rad" and units["peak_pitch"] == "rad"
     assert set(on_disk["vehdyn_version"]) == {vehdyn.__version__}
+    for row in table.itertuples():  # each case's channels came back from its worker
+        with xr.open_dataset(row.result_file, engine="h5netcdf") as ds:
+            assert ds.attrs["kpi.peak_pitch"] == row.peak_pitch
+            assert float(ds["time"][-1]) == pytest.approx(1.2)
 
 
 @pytest.mark.slow

@@ -59,9 +59,16 @@ class Study:
 def scenario_hash(scenario: Any, model: Any) -> str:
     """16 hex digits of SHA-256 over the validated scenario and model (all their values,
     after the study's fixed overrides): equal hashes, equal settings."""
-    text = json.dumps([scenario.model_dump(mode="json"), model.model_dump(mode="json")],
-                      sort_keys=True, default=repr)
+    text = json.dumps([scenario.model_dump(), model.model_dump()], sort_keys=True,
+                      default=_plain)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def _plain(value: Any) -> Any:
+    """A JSON-able stand-in for a value json cannot write (arrays of tables, paths)."""
+    if hasattr(value, "tolist"):
+        return value.tolist()
+    return str(value)
 
 
 def open_study(scenario: str, overrides: list[str] | None = None) -> Study:
