@@ -397,6 +397,9 @@ def sweep_command(
         try:
             outcome = sweep(scenario, param, kind, samples, seed, set_ or [], kpi, out,
                             results, scheduler=scheduler, workers=workers, progress=step)
+        except OSError as exc:  # the table or a case's file could not be written
+            raise fail(f"could not write {exc.filename or out} ({exc.strerror or exc})",
+                       EXIT_FAILED) from None
         finally:
             step.close()
     summary = {"scenario": scenario, "cases": len(outcome.table), "ran": outcome.ran,
@@ -443,6 +446,9 @@ def optimize_command(
             outcome = optimize(scenarios, param, objective, weight, set_ or [], generations,
                                population, seed, out, pareto, scheduler=scheduler,
                                workers=workers, progress=step)
+        except OSError as exc:  # the table or the figure could not be written
+            raise fail(f"could not write {exc.filename or out} ({exc.strerror or exc})",
+                       EXIT_FAILED) from None
         finally:
             step.close()
     objectives = {k: float(outcome.table.loc[outcome.table["cost"].idxmin(),
