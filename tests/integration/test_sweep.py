@@ -131,7 +131,7 @@ def _env() -> dict:
 
 
 @pytest.mark.slow
-def test_a_cluster_started_on_localhost_gives_the_same_table(tmp_path):
+def test_a_cluster_started_on_localhost_gives_the_same_table(client, tmp_path):
     env = _env()
     scheduler_file = tmp_path / "scheduler.json"
     dask = [sys.executable, "-m", "distributed.cli"]
@@ -150,14 +150,14 @@ def test_a_cluster_started_on_localhost_gives_the_same_table(tmp_path):
                   *(a for s in SHORT for a in ("--set", s))]
         remote = _cli("sweep", "pt91_obstacle_right", *params, "--scheduler", address,
                       "--out", str(tmp_path / "remote.parquet"), env=env)
-        local = _cli("sweep", "pt91_obstacle_right", *params, "--workers", "2",
-                     "--out", str(tmp_path / "local.parquet"), env=env)
     finally:
         for p in reversed(procs):
             p.terminate()
         for p in procs:
             p.wait(timeout=30)
-    assert remote.returncode == 0 and local.returncode == 0, remote.stderr + local.stderr
+    sweep("pt91_obstacle_right", [STIFFNESS, "model.dampers.damping=2000,-5"],
+          overrides=SHORT, out=tmp_path / "local.parquet", client=client)
+    assert remote.returncode == 0, remote.stderr
     assert remote.stdout == "8 cases: 8 run, 0 already in the table, 4 not ok; table: " \
         f"{tmp_path / 'remote.parquet'}\n"
     a, b = (read_table(tmp_path / f"{n}.parquet").drop(columns=VARYING)
