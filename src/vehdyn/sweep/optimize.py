@@ -118,13 +118,14 @@ class PopulationEvaluator:
 
     def _run(self, designs: list[dict]) -> list[list[CaseRecord]]:
         """The records of each design in each scenario (order kept)."""
-        from .runner import _record_of
+        from .cluster import RETRIES
+        from .runner import record_of
 
         specs = [case_spec(s, d) for d in designs for s in self.studies]
         runnable = [s for s in specs if not s.invalid]
-        futures = self.client.map(self.runner, runnable, pure=False, retries=2)
+        futures = self.client.map(self.runner, runnable, pure=False, retries=RETRIES)
         done = dict(zip((s.case_id for s in runnable), futures, strict=True))
-        records = [run_case(s) if s.invalid else _record_of(done[s.case_id], s)
+        records = [run_case(s) if s.invalid else record_of(done[s.case_id], s)
                    for s in specs]
         n = len(self.studies)
         return [records[i:i + n] for i in range(0, len(records), n)]

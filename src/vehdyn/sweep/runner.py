@@ -27,7 +27,7 @@ from ..config import COMMAND_LINE
 from ..errors import InputError, did_you_mean, one_line
 from .design import Parameter, cases, parse_parameter
 from .table import TRAILING, previous_rows, rows_frame, write_table
-from .worker import ERROR, INVALID, CaseRecord, CaseSpec, run_case
+from .worker import ERROR, CaseRecord, CaseSpec, run_case
 
 WRITE_INTERVAL = 2.0
 """shortest time between two rewrites of the table while cases finish [s]"""
@@ -189,17 +189,17 @@ def _run_on(client, specs: list[CaseSpec], runner, collector: _Collector,
     by_key = {f.key: s for f, s in zip(futures, specs, strict=True)}
     try:
         for future in as_completed(futures):
-            record = _record_of(future, by_key[future.key])
+            record = record_of(future, by_key[future.key])
             if folder is not None and record.netcdf is not None:
                 path = folder / f"case-{record.case_id}.nc"
                 path.write_bytes(record.netcdf)
-                record.netcdf = str(path)
+                record.netcdf, record.result_file = None, str(path)
             collector.add(record)
     finally:
         client.cancel([f for f in futures if not f.done()])
 
 
-def _record_of(future, spec: CaseSpec) -> CaseRecord:
+def record_of(future, spec: CaseSpec) -> CaseRecord:
     """The case's record, or an 'error' record when its task failed in Dask (a worker that
     died ALLOWED_FAILURES times running it, a failure outside the case)."""
     from distributed import KilledWorker
@@ -240,10 +240,10 @@ class _Collector:
         row = {"case_id": record.case_id, **record.values, **record.kpis,
                "status": record.status, "error": record.error, "wall_time": record.wall_time,
                "vehdyn_version": record.version, "scenario_hash": self.study.scenario_hash,
-               "worker": record.worker, "result_file": record.netcdf or ""}
+               "worker": record.worker, "result_file": record.result_file}
         self.new.append(row)
         if self.progress is not None:
-            self.progress(record.status if record.status != INVALID else "invalid")
+            self.progress(record.status)
         if time.monotonic() - self._written > WRITE_INTERVAL:
             self.write()
 

@@ -59,6 +59,9 @@ class CaseRecord:
     version: str = ""
     worker: str = ""
     netcdf: bytes | None = None
+    """the run's netCDF file as bytes (when asked for), until the client writes it"""
+    result_file: str = ""
+    """where the client wrote the netCDF file ('' when not kept)"""
 
 
 def run_case(spec: CaseSpec, progress=None) -> CaseRecord:
