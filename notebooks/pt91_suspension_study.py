@@ -90,8 +90,9 @@ table[[STIFFNESS, DAMPING, "peak_pitch", "rms_hull_vertical_acceleration", "stat
        "wall_time"]]
 
 # %% [markdown]
-# Stiffer bars hold the hull's pitch down and pass more of the obstacle into the hull's
-# vertical acceleration; more damping lowers both here.
+# Stiffer bars hold the hull's pitch down; with the lighter damping they pass more of the
+# obstacle into the hull's vertical acceleration. More damping lowers the pitch too, but on
+# soft bars it raises the acceleration: the trade-off the optimisation below weighs.
 
 # %%
 fig, (ax_p, ax_a) = plt.subplots(1, 2, figsize=(11, 3.6))
