@@ -271,6 +271,13 @@ def dae(model_or_scenario: Annotated[str, typer.Argument(help="model or scenario
     typer.echo(f"max |h'| at equilibrium   {s['max_abs_acceleration']:.3e}")
 
 
+SchedulerOption = Annotated[str | None, typer.Option(
+    "--scheduler", help="address of a running Dask scheduler (tcp://host:8786); default: a "
+    "local cluster")]
+WorkersOption = Annotated[int | None, typer.Option(
+    "--workers", help="worker processes of the local cluster (default: one per core)")]
+
+
 ReportOption = Annotated[Path | None, typer.Option("--report", help="folder for the HTML report")]
 
 
@@ -324,10 +331,14 @@ def _write_report(folder: Path | None, results, fit=None) -> None:
 @app.command("identify")
 def identify_case(
         case: Annotated[str, typer.Argument(help="case name or folder with an \\[identify] table")],
-        report: ReportOption = None, quiet: QuietOption = False) -> None:
+        report: ReportOption = None, quiet: QuietOption = False,
+        scheduler: SchedulerOption = None, workers: WorkersOption = None) -> None:
     """Fit the case's parameters (least squares) on its training window, or on the training
     windows of each cross-validation split; print estimates with 95 % confidence intervals
-    and the scores on the held-out windows; exit 1 when they miss the case's criteria."""
+    and the scores on the held-out windows; exit 1 when they miss the case's criteria. The
+    finite differences of each Jacobian run in parallel on Dask (a local cluster, or
+    --scheduler)."""
+    from .sweep.cluster import dask_client
     from .validation.case import load_case
     from .validation.identify import identify
     from .validation.report import table_lines
@@ -342,11 +353,14 @@ def identify_case(
             raise typer.Exit(0)
         spec = loaded.spec.identify
         if spec.splits:
-            _cross_validate(loaded, report, quiet)
+            _cross_validate(loaded, report, quiet, scheduler, workers)
             return
-        step = StepReporter("identify", spec.max_evaluations * (1 + len(spec.parameters)), quiet)
+        # at most max_evaluations residual evaluations, each with a Jacobian's simulations
+        step = StepReporter("identify", spec.max_evaluations * (1 + len(spec.parameters)),
+                            quiet)
         try:
-            fit = identify(loaded, progress=step)
+            with dask_client(scheduler, workers) as client:
+                fit = identify(loaded, progress=step, client=client)
         except (ValueError, KeyError) as exc:  # e.g. a unit or channel the data lacks
             raise fail(f"{loaded.name}: {exc}", EXIT_FAILED) from None
         finally:
@@ -370,9 +384,10 @@ def _echo_estimates(fit) -> None:
         typer.echo(f"warning: {w}", err=True)
 
 
-def _cross_validate(case, report: Path | None, quiet: bool) -> None:
+def _cross_validate(case, report: Path | None, quiet: bool, scheduler, workers) -> None:
     """Fit each split of the case's replay windows, score it on the others; print the
     estimates and the held-out ratings; exit 1 when a split misses the criteria."""
+    from .sweep.cluster import dask_client
     from .validation.identify import cross_validate
     from .validation.report import table_lines
 
@@ -380,7 +395,8 @@ def _cross_validate(case, report: Path | None, quiet: bool) -> None:
     per_fit = spec.max_evaluations * (1 + len(spec.parameters))
     step = StepReporter("identify", per_fit * len(spec.splits), quiet)
     try:
-        cv = cross_validate(case, progress=step)
+        with dask_client(scheduler, workers) as client:
+            cv = cross_validate(case, progress=step, client=client)
     except (ValueError, KeyError) as exc:
         raise fail(f"{case.name}: {exc}", EXIT_FAILED) from None
     finally:
@@ -395,6 +411,105 @@ def _cross_validate(case, report: Path | None, quiet: bool) -> None:
     _write_report(report, [f.test for f in cv.folds], cv)
     if any(f.test.status in ("fail", "error") for f in cv.folds):
         raise typer.Exit(EXIT_FAILED)
+
+
+@app.command("sweep")
+def sweep_command(
+        scenario: Annotated[str, typer.Argument(help="built-in scenario name or TOML path")],
+        param: Annotated[list[str], typer.Option(
+            "--param", help="key.path=start:stop:n or key.path=v1,v2,... (repeat for more)")],
+        out: Annotated[Path, typer.Option(help="the table (.parquet); resumed when it exists")],
+        design: Annotated[str, typer.Option(
+            help="full, 'lhs N' or 'sobol N' (N cases sampled in the ranges)")] = "full",
+        seed: Annotated[int, typer.Option(help="seed of the lhs and sobol designs")] = 0,
+        kpi: Annotated[list[str] | None, typer.Option(
+            "--kpi", help="a KPI column (repeat; default: all)")] = None,
+        results: Annotated[Path | None, typer.Option(
+            help="folder for each case's netCDF result")] = None,
+        scheduler: SchedulerOption = None, workers: WorkersOption = None,
+        set_: SetOption = None, quiet: QuietOption = False, as_json: JsonOption = False,
+        ) -> None:
+    """Run a parameter study on Dask: every case in its own worker process, one row per case
+    (parameters, KPIs, status, error, wall time) in a Parquet table."""
+    from .sweep.design import design_option
+    from .sweep.runner import sweep
+
+    with user_errors(), stdout_kept_for(as_json):
+        writable_output(out, (".parquet",), "--out")
+        writable_folder(results, "--results")
+        kind, samples = design_option(design)
+        step = StepReporter("sweep", None, quiet)
+        try:
+            outcome = sweep(scenario, param, kind, samples, seed, set_ or [], kpi, out,
+                            results, scheduler=scheduler, workers=workers, progress=step)
+        except OSError as exc:  # the table or a case's file could not be written
+            raise fail(f"could not write {exc.filename or out} ({exc.strerror or exc})",
+                       EXIT_FAILED) from None
+        finally:
+            step.close()
+    summary = {"scenario": scenario, "cases": len(outcome.table), "ran": outcome.ran,
+               "skipped": outcome.skipped, "failed": outcome.failed, "table": str(out)}
+    if as_json:
+        typer.echo(json_text(summary))
+        return
+    typer.echo(f"{summary['cases']} cases: {outcome.ran} run, {outcome.skipped} already in the "
+               f"table, {outcome.failed} not ok; table: {out}")
+    failed = outcome.table[outcome.table["status"] != "ok"]
+    for row in failed.head(5).itertuples():
+        typer.echo(f"  {row.case_id} {row.status}: {row.error}", err=True)
+
+
+@app.command("optimize")
+def optimize_command(
+        scenarios: Annotated[list[str], typer.Argument(
+            help="scenarios (names or TOML paths) every design runs in")],
+        param: Annotated[list[str], typer.Option(
+            "--param", help="key.path=low:high, the bounds of a parameter (repeat)")],
+        objective: Annotated[list[str], typer.Option(
+            "--objective", help="a KPI to minimise, normalised by the baseline's (repeat)")],
+        out: Annotated[Path, typer.Option(help="the table of every evaluation (.parquet)")],
+        weight: Annotated[list[float] | None, typer.Option(
+            "--weight", help="weight of each objective in the cost (default equal)")] = None,
+        generations: Annotated[int, typer.Option(help="generations after the first")] = 10,
+        population: Annotated[int, typer.Option(
+            help="population size per parameter (scipy's popsize)")] = 5,
+        seed: Annotated[int, typer.Option(help="seed of differential evolution")] = 0,
+        pareto: Annotated[Path | None, typer.Option(
+            help="figure of the first two objectives with the Pareto front (.png)")] = None,
+        scheduler: SchedulerOption = None, workers: WorkersOption = None,
+        set_: SetOption = None, quiet: QuietOption = False, as_json: JsonOption = False,
+        ) -> None:
+    """Minimise KPIs over scenarios by differential evolution, each generation run in
+    parallel on Dask; print the best design and the Pareto front of the objectives."""
+    from .sweep.optimize import objective_column, optimize
+
+    with user_errors(), stdout_kept_for(as_json):
+        writable_output(out, (".parquet",), "--out")
+        writable_output(pareto, (".png",), "--pareto")
+        step = StepReporter("optimize", None, quiet)
+        try:
+            outcome = optimize(scenarios, param, objective, weight, set_ or [], generations,
+                               population, seed, out, pareto, scheduler=scheduler,
+                               workers=workers, progress=step)
+        except OSError as exc:  # the table or the figure could not be written
+            raise fail(f"could not write {exc.filename or out} ({exc.strerror or exc})",
+                       EXIT_FAILED) from None
+        finally:
+            step.close()
+    objectives = {k: float(outcome.table.loc[outcome.table["cost"].idxmin(),
+                                             objective_column(k)]) for k in objective}
+    if as_json:
+        typer.echo(json_text({"best": outcome.best, "cost": outcome.cost,
+                              "objectives": objectives, "evaluations": len(outcome.table),
+                              "pareto_front": len(outcome.front), "table": str(out)}))
+        return
+    typer.echo(f"{len(outcome.table)} designs evaluated, cost {outcome.cost:.4f} (baseline 1)")
+    for key, value in outcome.best.items():
+        typer.echo(f"  {key} = {value:.6g}")
+    for key, value in objectives.items():
+        typer.echo(f"  {key} / baseline = {value:.4f}")
+    typer.echo(f"Pareto front: {len(outcome.front)} designs; table: {out}"
+               + (f"; figure: {pareto}" if pareto else ""))
 
 
 @app.command("fmu")
