@@ -403,8 +403,8 @@ def _cross_validate(case, report: Path | None, quiet: bool, scheduler, workers) 
         step.close()
     for k, fit in enumerate(cv.folds):
         trained = " ".join(f"w{w}" for w in fit.train_windows)
-        typer.echo(f"{case.name} split {k} (fitted on {trained}): {fit.evaluations} residual "
-                   f"evaluations, training residual RMS {fit.train_rms:.3f} (normalised)")
+        typer.echo(f"{case.name} split {k} (fitted on {trained}): {fit.evaluations} runs of its "
+                   f"training windows, training residual RMS {fit.train_rms:.3f} (normalised)")
         _echo_estimates(fit)
         for line in table_lines([fit.test]):
             typer.echo(line)

@@ -244,8 +244,8 @@ def cross_validation_html(cv) -> list[str]:
     parts += ["<h3>Estimates (95 % intervals, linearised)</h3>",
               _table(["parameter", "start", *heads], rows)]
     for k, f in enumerate(cv.folds):
-        parts += [f"<h3>Correlation of the estimates, split {k} ({f.evaluations} residual "
-                  f"evaluations, training RMS {f.train_rms:.3f})</h3>",
+        parts += [f"<h3>Correlation of the estimates, split {k} ({f.evaluations} runs of the "
+                  f"training windows, training RMS {f.train_rms:.3f})</h3>",
                   _matrix_html(keys, f.correlation)]
     channels = [c for c in RATED if any(x.channel == c for f in cv.folds
                                         for x in f.test.comparisons)]
