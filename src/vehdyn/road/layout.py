@@ -46,7 +46,30 @@ COSINE_SEGMENTS = 64
 _FAR = 1.0e6  # "unbounded" lateral and longitudinal extent [m]
 
 
-class ObstacleSpec(Strict):
+class LateralBand(Strict):
+    """The band [y_min, y_max] of the road across which a feature lies (global y, left +)."""
+
+    y_min: Length = -_FAR
+    """right edge of the band [m]"""
+    y_max: Length = _FAR
+    """left edge of the band [m]"""
+
+    @model_validator(mode="after")
+    def _ordered_band(self):
+        if self.y_min >= self.y_max:
+            raise ValueError(f"y_min ({self.y_min:g} m) must be below y_max ({self.y_max:g} m)")
+        return self
+
+    def covers(self, y: float) -> bool:
+        """Whether the lateral position y [m] lies in the band."""
+        return self.y_min <= y <= self.y_max
+
+    def meets(self, other: LateralBand) -> bool:
+        """Whether the other band meets this one."""
+        return self.y_min <= other.y_max and other.y_min <= self.y_max
+
+
+class ObstacleSpec(LateralBand):
     """An obstacle across a lateral band: 'step' (a vertical face at x, the ground stays
     `height` higher after it), 'ramp' (rises over rise_length, then stays higher),
     'trapezoid' (rise, flat top, fall back; zero flank lengths give a block), 'cosine'
@@ -65,15 +88,9 @@ class ObstacleSpec(Strict):
     """horizontal length of the falling flank [m] (trapezoid)"""
     length: Annotated[Length, Field(gt=0.0)] = 0.5
     """length of a cosine obstacle [m]"""
-    y_min: Length = -_FAR
-    """right edge of the band the obstacle covers [m]"""
-    y_max: Length = _FAR
-    """left edge of the band [m]"""
 
     @model_validator(mode="after")
-    def _band(self):
-        if self.y_min >= self.y_max:
-            raise ValueError(f"y_min ({self.y_min:g} m) must be below y_max ({self.y_max:g} m)")
+    def _ramp_rises(self):
         if self.shape == "ramp" and self.rise_length == 0.0:
             raise ValueError("a ramp needs rise_length > 0 (shape = 'step' for a vertical face)")
         return self
@@ -89,10 +106,6 @@ class ObstacleSpec(Strict):
         if self.shape == "cosine":
             return self.x + self.length
         return self.x + self.rise_length + self.top_length + self.fall_length
-
-    def covers(self, y: float) -> bool:
-        """Whether the lateral position y [m] lies in the obstacle's band."""
-        return self.y_min <= y <= self.y_max
 
     def polyline(self) -> GroundProfile:
         """The obstacle's x-z polyline (a cosine sampled into COSINE_SEGMENTS segments)."""
@@ -139,7 +152,7 @@ class FrictionZone(Strict):
     """left edge [m]"""
 
 
-class RandomProfileSpec(Strict):
+class RandomProfileSpec(LateralBand):
     """A seeded random profile of an ISO 8608 road class over a lateral band (one per track:
     give the left and right tracks their own seeds), faded in and out to level ground."""
 
@@ -155,15 +168,9 @@ class RandomProfileSpec(Strict):
     """distance between the profile's points [m] (the contact's polyline segments)"""
     fade_length: Annotated[Length, Field(ge=0.0)] = 3.0
     """length over which the profile rises from and returns to level ground [m]"""
-    y_min: Length = -_FAR
-    """right edge of the band the profile covers [m]"""
-    y_max: Length = _FAR
-    """left edge of the band [m]"""
 
     @model_validator(mode="after")
     def _sensible(self):
-        if self.y_min >= self.y_max:
-            raise ValueError(f"y_min ({self.y_min:g} m) must be below y_max ({self.y_max:g} m)")
         if self.length / self.spacing > 20000:
             raise ValueError(f"{self.length / self.spacing:.0f} points: at most 20000 (a "
                              "larger spacing or a shorter length)")
@@ -171,14 +178,6 @@ class RandomProfileSpec(Strict):
             raise ValueError(f"fade_length ({self.fade_length:g} m) is more than half of "
                              f"length ({self.length:g} m)")
         return self
-
-    def covers(self, y: float) -> bool:
-        """Whether the lateral position y [m] lies in the profile's band."""
-        return self.y_min <= y <= self.y_max
-
-    def meets(self, y_min: float, y_max: float) -> bool:
-        """Whether the band [y_min, y_max] [m] meets the profile's band."""
-        return self.y_min <= y_max and y_min <= self.y_max
 
     def polyline(self) -> GroundProfile:
         """The profile's x-z points [m], every `spacing` from x_start over `length`."""
@@ -204,10 +203,10 @@ class RoadSpec(Strict):
         # one polyline per lateral position: a random profile shares its band with nothing
         for i, r in enumerate(self.random):
             for j, other in enumerate(self.random[i + 1:], start=i + 1):
-                if r.meets(other.y_min, other.y_max):
+                if r.meets(other):
                     raise ValueError(f"random profiles {i} and {j} cover the same lateral band")
             for j, o in enumerate(self.obstacles):
-                if r.meets(o.y_min, o.y_max):
+                if r.meets(o):
                     raise ValueError(f"random profile {i} and obstacle {j} cover the same "
                                      "lateral band")
         return self
@@ -218,9 +217,8 @@ class RoadSpec(Strict):
         # must follow each other along x
         for i, a in enumerate(self.obstacles):
             for j, b in enumerate(self.obstacles[i + 1:], start=i + 1):
-                bands_meet = a.y_min <= b.y_max and b.y_min <= a.y_max
                 first, second = (a, b) if a.x <= b.x else (b, a)
-                if bands_meet and second.x < first.x_end:
+                if a.meets(b) and second.x < first.x_end:
                     raise ValueError(f"obstacles {i} and {j} overlap along x in the same "
                                      "lateral band")
         return self

@@ -120,34 +120,40 @@ def _table(cmap: ColumnMap, data_file: Path, spec, shift: float = 0.0) -> dict:
         "time_offset": spec.time_offset - shift}}
 
 
-def measured_at(case: Case, data_file: Path, cmap: ColumnMap, time: float) -> float:
-    """The mapped column at the data's time [s] (linear between rows) [SI]."""
-    t, columns = read_measurement(data_file, case.spec.data, [cmap])
-    return float(np.interp(time, t, columns[cmap.column]))
-
-
-def _start_state(case: Case, data_file: Path, data: dict, start: float,
-                 window: bool) -> None:
+def _start_state(case: Case, data_file: Path, data: dict, window) -> None:
     """The scenario starts from the measured speed, lateral velocity and yaw rate at the
-    data's time `start` [s]: those the case measures, and, for one run, that the scenario
-    does not set (a window always starts from the measurement)."""
+    window's start, or at the data's first time for one run: those the case measures, and,
+    for one run, that the scenario does not set (a window always starts from the
+    measurement)."""
     r = case.spec.replay
-    for key, cmap in (("initial_speed", r.speed), ("initial_lateral_velocity",
-                                                   r.lateral_velocity),
-                      ("initial_yaw_rate", r.yaw_rate)):
-        if cmap is not None and (window or key not in data):
-            data[key] = measured_at(case, data_file, cmap, start)
+    keys = {k: m for k, m in (("initial_speed", r.speed),
+                              ("initial_lateral_velocity", r.lateral_velocity),
+                              ("initial_yaw_rate", r.yaw_rate))
+            if m is not None and (window is not None or k not in data)}
+    if not keys:
+        return
+    t, columns = read_measurement(data_file, case.spec.data, list(keys.values()))
+    start = t[0] if window is None else window[0]
+    for key, cmap in keys.items():
+        data[key] = float(np.interp(start, t, columns[cmap.column]))
 
 
-def case_parameters(case: Case, extra: list[str] | None = None):
-    """The vehicle parameters the case's scenario runs with (its overrides and extra)."""
+def _scenario_data(case: Case, extra: list[str] | None) -> tuple[Path, dict, list, list]:
+    """The case's scenario file, its data with the scenario overrides applied, and the
+    scenario and model overrides (the case's own, then extra)."""
     from ..resources import resolve_scenario
-    from ..scenario import scenario_from_data
 
     local = case.folder / case.spec.scenario
     path = local if local.is_file() else resolve_scenario(case.spec.scenario)
     scen_over, model_over = _split([*case.spec.scenario_overrides, *(extra or [])])
-    data = apply_overrides(read_toml(path), scen_over, COMMAND_LINE)
+    return path, apply_overrides(read_toml(path), scen_over, COMMAND_LINE), scen_over, model_over
+
+
+def case_parameters(case: Case, extra: list[str] | None = None):
+    """The vehicle parameters the case's scenario runs with (its overrides and extra)."""
+    from ..scenario import scenario_from_data
+
+    path, data, scen_over, model_over = _scenario_data(case, extra)
     return scenario_from_data(data, path, scen_over, model_over)[1]
 
 
@@ -156,26 +162,21 @@ def simulate(case: Case, data_file: Path | None, extra: list[str] | None = None,
     """Run the case's simulation (extra: further 'key=value' overrides, e.g. parameters);
     a replay window [start, end] of the data's time [s] runs from the measured state at its
     start to its end, its result's time in the data's time."""
-    from ..resources import resolve_scenario
     from ..scenario import scenario_from_data
     from ..simulation import Simulation, open_scenario
 
     s = case.spec
-    overrides = [*s.scenario_overrides, *(extra or [])]
-    local = case.folder / s.scenario
-    name = str(local) if local.is_file() else s.scenario
     if s.replay is None:
-        return open_scenario(name, overrides).run()
-    scen_over, model_over = _split(overrides)
-    path = local if local.is_file() else resolve_scenario(s.scenario)
-    data = apply_overrides(read_toml(path), scen_over, COMMAND_LINE)
+        local = case.folder / s.scenario
+        return open_scenario(str(local) if local.is_file() else s.scenario,
+                             [*s.scenario_overrides, *(extra or [])]).run()
+    path, data, scen_over, model_over = _scenario_data(case, extra)
     driver = data.setdefault("driver", {})
     r = s.replay
     start = 0.0 if window is None else window[0]
     if window is not None:
         data.setdefault("solver", {})["end_time"] = window[1] - window[0]
-    _start_state(case, data_file, data, start if window is not None else
-                 float(read_measurement(data_file, s.data, [])[0][0]), window is not None)
+    _start_state(case, data_file, data, window)
     if r.steering is not None:
         driver["steering"] = _table(r.steering, data_file, s.data, start)
     if r.speed is not None:
